@@ -1,0 +1,34 @@
+#pragma once
+//! \file A tetrahedral mesh in millimetres, as TetGen's .node/.ele/.face or VTK files hold it.
+
+#include <array>
+#include <cstddef>
+#include <vector>
+
+#include "libcore/geometry/vec3.h"
+
+namespace core {
+
+struct TetMesh {
+  std::vector<Vec3> points;
+  int n_point_attributes = 0;
+  std::vector<double> point_attributes;  //!< n_points x n_point_attributes, row-major
+  std::vector<int> point_marker;         //!< per-point boundary marker, empty when absent
+
+  //! 0-based point indices; positive volume when p3 sees (p0, p1, p2) counter-clockwise (VTK_TETRA).
+  std::vector<std::array<int, 4>> tets;
+  int n_tet_attributes = 0;
+  std::vector<double> tet_attributes;  //!< n_tets x n_tet_attributes; attribute 0 is the region
+
+  //! Boundary (or constrained) triangles, 0-based, with TetGen boundary markers.
+  std::vector<std::array<int, 3>> faces;
+  std::vector<int> face_marker;  //!< per-face marker, empty when absent
+
+  std::size_t n_points() const { return points.size(); }
+  std::size_t n_tets() const { return tets.size(); }
+  bool has_region() const { return n_tet_attributes > 0; }
+  //! Region attribute of tet `t`. \pre has_region()
+  double region(std::size_t t) const { return tet_attributes[t * n_tet_attributes]; }
+};
+
+}  // namespace core

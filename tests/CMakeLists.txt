@@ -1,0 +1,34 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_library(medmesh_test_support STATIC support/test_support.cpp)
+target_include_directories(medmesh_test_support PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(medmesh_test_support PUBLIC medmesh::core medmesh::formats GTest::gtest)
+target_compile_definitions(medmesh_test_support PUBLIC
+  MEDMESH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  MEDMESH_TOOLS_DIR="${CMAKE_BINARY_DIR}/bin")
+
+# tests/unit/<dir>/<name>_test.cpp mirrors libcore/ and formats/; one executable per file, labelled <dir>.
+file(GLOB_RECURSE MEDMESH_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cpp)
+foreach(source ${MEDMESH_UNIT_TESTS})
+  get_filename_component(name ${source} NAME_WE)
+  get_filename_component(folder ${source} DIRECTORY)
+  get_filename_component(label ${folder} NAME)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE medmesh_test_support GTest::gtest_main)
+  medmesh_warnings(${name})
+  gtest_discover_tests(${name} PROPERTIES LABELS "unit;${label}" DISCOVERY_TIMEOUT 60)
+endforeach()
+
+# tests/tools/<tool>/<case>.sh: one tool on small data, judged by our own reports; labelled <tool>.
+file(GLOB MEDMESH_TOOL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/*/*.sh)
+foreach(script ${MEDMESH_TOOL_TESTS})
+  get_filename_component(case ${script} NAME_WE)
+  get_filename_component(folder ${script} DIRECTORY)
+  get_filename_component(tool ${folder} NAME)
+  add_test(NAME ${tool}.${case} COMMAND bash ${script})
+  set_tests_properties(${tool}.${case} PROPERTIES
+    LABELS "tools;${tool}"
+    SKIP_RETURN_CODE 77
+    ENVIRONMENT "MEDMESH_BIN=${CMAKE_BINARY_DIR}/bin;MEDMESH_SOURCE_DIR=${PROJECT_SOURCE_DIR};MEDMESH_SHARED=${PROJECT_SOURCE_DIR}/../shared")
+endforeach()

@@ -14,6 +14,7 @@ struct SurfaceMesh {
   std::vector<std::array<int, 3>> triangles;  //!< 0-based point indices, outward orientation
   std::vector<int> region;   //!< per-triangle region label, empty when absent
   std::vector<int> region2;  //!< per-triangle label on the other side of an interface, empty when absent
+  std::vector<double> quality;  //!< per-vertex scalar (PLY vertex property `quality`), empty when absent
 
   std::size_t n_vertices() const { return points.size(); }
   std::size_t n_triangles() const { return triangles.size(); }

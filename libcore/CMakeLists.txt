@@ -9,6 +9,7 @@ add_library(medmesh_core
   io/atomic_output.cpp
   io/log.cpp
   tetmesh/tet_quality.cpp
+  tetmesh/quality_report.cpp
 )
 add_library(medmesh::core ALIAS medmesh_core)
 set_target_properties(medmesh_core PROPERTIES EXPORT_NAME core OUTPUT_NAME medmesh_core)

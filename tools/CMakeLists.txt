@@ -6,4 +6,4 @@ function(add_tool name)
   install(TARGETS ${name} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endfunction()
 
-#add_tool(tetquality)
+add_tool(tetquality)

@@ -1,0 +1,35 @@
+#pragma once
+//! \file Reading and writing meshes by file name: the one table that maps extensions to formats.
+//!
+//! Tet meshes: TetGen basenames ("X.1", "X.1.ele", "X.1.node", "X.1.face"), legacy VTK ".vtk",
+//! VTK XML ".vtu". Surfaces: ".ply". "-" reads stdin, recognising the format from its first bytes
+//! (PLY "ply", legacy VTK "# vtk", VTU "<?xml"/"<VTKFile").
+
+#include <string>
+#include <vector>
+
+#include "formats/vtk_legacy.h"
+#include "libcore/surface/surface_mesh.h"
+#include "libcore/tetmesh/tet_mesh.h"
+
+namespace formats {
+
+//! \param fields when set, receives the per-tet cell arrays of VTK inputs (TetGen inputs give none)
+//! \throw core::InputError for an unknown extension, a missing file, or anything the format's reader rejects
+core::TetMesh read_tet_mesh(const std::string& path, std::vector<CellField>* fields = nullptr);
+
+//! \throw core::InputError for an unknown extension, a missing file, or anything the reader rejects
+core::SurfaceMesh read_surface(const std::string& path);
+
+struct SurfaceWriteOptions {
+  bool is_ascii = false;
+  std::string provenance;
+};
+//! Writes a surface by extension (.ply; "-" = binary PLY on stdout), atomically.
+//! \throw core::UsageError for an unknown extension, core::OutputError when writing fails
+void write_surface(const core::SurfaceMesh& mesh, const std::string& path, const SurfaceWriteOptions& options);
+
+//! Lower-case extension with its dot (".ele"), or "" when the name has none.
+std::string extension_of(const std::string& path);
+
+}  // namespace formats

@@ -44,17 +44,6 @@ bool is_file(const std::string& path) {
   return stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
 }
 
-std::string peek_stdin(std::size_t n) {
-  std::string head;
-  while (head.size() < n) {
-    const int c = std::cin.peek();
-    if (c == EOF) break;
-    head.push_back(static_cast<char>(std::cin.get()));
-  }
-  for (auto it = head.rbegin(); it != head.rend(); ++it) std::cin.putback(*it);
-  return head;
-}
-
 }  // namespace
 
 std::string extension_of(const std::string& path) {

@@ -17,7 +17,7 @@ foreach(source ${MEDMESH_UNIT_TESTS})
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE medmesh_test_support GTest::gtest_main)
   medmesh_warnings(${name})
-  gtest_discover_tests(${name} PROPERTIES LABELS "unit;${label}" DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} PROPERTIES LABELS "${label}" DISCOVERY_TIMEOUT 60)
 endforeach()
 
 # tests/tools/<tool>/<case>.sh: one tool on small data, judged by our own reports; labelled <tool>.
@@ -32,3 +32,11 @@ foreach(script ${MEDMESH_TOOL_TESTS})
     SKIP_RETURN_CODE 77
     ENVIRONMENT "MEDMESH_BIN=${CMAKE_BINARY_DIR}/bin;MEDMESH_SOURCE_DIR=${PROJECT_SOURCE_DIR};MEDMESH_SHARED=${PROJECT_SOURCE_DIR}/../shared")
 endforeach()
+
+# formats/ply_openmesh_test compares our PLY reader with files OpenMesh writes (libopenmesh-dev);
+# without OpenMesh it compiles to a skipped test.
+find_package(OpenMesh CONFIG QUIET)
+if(OpenMesh_FOUND AND TARGET ply_openmesh_test AND TARGET OpenMeshCore)
+  target_link_libraries(ply_openmesh_test PRIVATE OpenMeshCore)
+  target_compile_definitions(ply_openmesh_test PRIVATE MEDMESH_HAS_OPENMESH=1)
+endif()

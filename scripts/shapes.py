@@ -8,7 +8,8 @@ The shapes have known volumes, so meshes made of them can be checked:
   sphere      icosphere of radius SIZE/2, subdivided LEVEL times (default 3); its volume is the
               polyhedron's, printed on stdout
   torus       major radius SIZE/2, minor SIZE/6, (16 * 2^LEVEL) x (8 * 2^LEVEL) quads split in two
-  two-spheres a sphere of radius SIZE/2 inside one of radius SIZE, each with a region seed
+  two-spheres a sphere of radius SIZE/2 inside one of radius SIZE, each with a region seed; the
+              volume printed is the outer sphere's (the mesh fills it), then the inner one's
 Only the standard library is used, so this runs on any python3.
 """
 import math
@@ -123,7 +124,10 @@ def main(argv):
         faces = outer_f + [(a + len(outer_p), b + len(outer_p), c + len(outer_p)) for a, b, c in inner_f]
         regions = (((0.0, 0.0, 0.0), 2), ((0.75 * size, 0.0, 0.0), 1))
     write_poly(argv[2], points, faces, regions)
-    print("%.17g" % volume(points, faces))
+    if argv[1] == "two-spheres":
+        print("%.17g %.17g" % (volume(outer_p, outer_f), volume(inner_p, inner_f)))
+    else:
+        print("%.17g" % volume(points, faces))
     return 0
 
 

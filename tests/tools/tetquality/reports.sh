@@ -28,10 +28,12 @@ tetquality sphere.1 >sphere.txt
 grep -q "Dihedral angle histogram" sphere.txt || fail "text report lacks the dihedral histogram"
 grep -q "alpha" sphere.txt || fail "text report lacks alpha"
 
-# Same input and options, same bytes; the thread count does not change the figures.
+# Same input and options, same bytes (the provenance holds the command line, so it is repeated
+# exactly); the thread count does not change the figures.
 tetquality sphere.1 --per-element a.vtk -q
-tetquality sphere.1 --per-element b.vtk -q --threads 1
-cmp -s a.vtk b.vtk || fail "--per-element output differs between runs"
+cp a.vtk first.vtk
+tetquality sphere.1 --per-element a.vtk -q
+cmp -s a.vtk first.vtk || fail "--per-element output differs between runs"
 tetquality sphere.1 --json --threads 1 | "$PY" -c 'import json,sys; j=json.load(sys.stdin); j.pop("seconds"); print(json.dumps(j, sort_keys=True))' >t1.json
 tetquality sphere.1 --json --threads 2 | "$PY" -c 'import json,sys; j=json.load(sys.stdin); j.pop("seconds"); print(json.dumps(j, sort_keys=True))' >t2.json
 cmp -s t1.json t2.json || fail "--threads changes the report"

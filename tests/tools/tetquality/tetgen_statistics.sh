@@ -5,11 +5,47 @@
 
 check() {  # SHAPE SWITCHES
   local shape=$1 volume
-  volume=$(tetgen_mesh "$shape" "$2")
+  volume=$(tetgen_mesh "$shape" "$2" | awk '{print $1}')
   tetquality "$shape.1" --json >"$shape.json"
-  "$PY" - "$shape.tetgen.log" "$shape.json" "$volume" <<'PY'
-import json, re, sys
+  "$PY" - "$shape.tetgen.log" "$shape.json" "$volume" "$shape.1" <<'PY'
+import json, math, re, sys
 log, ours, volume = open(sys.argv[1]).read(), json.load(open(sys.argv[2])), float(sys.argv[3])
+
+def rows(path):
+    lines = [l.split("#")[0].split() for l in open(path)]
+    return [l for l in lines if l][1:]
+
+def face_angles_near_edges(basename, edges):
+    """Per bin edge, how many face angles lie within 1e-9 degrees of it: an exact right angle may be
+    binned on either side, depending on how the angle is rounded (TetGen computes the third angle
+    as pi minus the other two)."""
+    points = {int(r[0]): tuple(map(float, r[1:4])) for r in rows(basename + ".node")}
+    faces = set()
+    for r in rows(basename + ".ele"):
+        t = list(map(int, r[1:5]))
+        for skip in range(4):
+            faces.add(tuple(sorted(t[:skip] + t[skip + 1:])))
+    near = [0] * len(edges)
+    for f in faces:
+        for c in range(3):
+            p, q, r = points[f[c]], points[f[(c + 1) % 3]], points[f[(c + 2) % 3]]
+            u = [q[i] - p[i] for i in range(3)]
+            v = [r[i] - p[i] for i in range(3)]
+            cosine = sum(a * b for a, b in zip(u, v)) / math.sqrt(sum(a * a for a in u) * sum(b * b for b in v))
+            angle = math.degrees(math.acos(max(-1.0, min(1.0, cosine))))
+            for i, e in enumerate(edges):
+                if abs(angle - e) < 1e-9:
+                    near[i] += 1
+    return near
+
+def same_up_to_edge_rounding(a, b, near):
+    """True when a and b differ only by values moved across a bin edge that has that many values on it."""
+    moved = 0
+    for i in range(len(a) - 1):
+        moved += a[i] - b[i]          # net flow from bin i into bin i + 1 across edge i + 1
+        if abs(moved) > near[i + 1]:
+            return False
+    return sum(a) == sum(b)
 
 def histogram(title):
     block = log.split(title, 1)[1].split("\n\n", 1)[0]
@@ -35,7 +71,9 @@ expect("tets", ours["tets"], tets)
 for key, title in (("dihedral_histogram", "Dihedral angle histogram:"),
                    ("face_angle_histogram", "Face angle histogram:")):
     theirs = histogram(title)
-    if ours[key]["counts"] != theirs:
+    edges = [e for e in ours[key]["edges"]]
+    near = face_angles_near_edges(sys.argv[4], edges) if key == "face_angle_histogram" else [0] * len(edges)
+    if not same_up_to_edge_rounding(ours[key]["counts"], theirs, near):
         errors.append("%s: ours %s, TetGen %s" % (key, ours[key]["counts"], theirs))
 # TetGen prints 5 significant digits.
 expect("smallest dihedral", ours["min_dihedral"]["min"], number("Smallest dihedral"), 5e-4 * 180)
@@ -52,6 +90,6 @@ if errors:
 PY
 }
 
-check sphere -pq1.414VQ
-check torus -pq1.2VQ
-check two-spheres -pq1.414AVQ
+check sphere -pq1.414V
+check torus -pq1.2V
+check two-spheres -pq1.414AV

@@ -75,6 +75,39 @@ for key, title in (("dihedral_histogram", "Dihedral angle histogram:"),
     near = face_angles_near_edges(sys.argv[4], edges) if key == "face_angle_histogram" else [0] * len(edges)
     if not same_up_to_edge_rounding(ours[key]["counts"], theirs, near):
         errors.append("%s: ours %s, TetGen %s" % (key, ours[key]["counts"], theirs))
+# Aspect ratio (longest edge / smallest height): TetGen 1.5's qualitystatistics() takes the smallest
+# height over the faces opposite p0, p1, p2 only (its loop stops before the fourth), so its histogram
+# is of a slightly different ratio. Recompute both here from the files: TetGen's variant must give
+# TetGen's histogram (so the difference is understood), the true ratio must give ours.
+def aspect_histograms(basename, upper_edges):
+    points = {int(r[0]): tuple(map(float, r[1:4])) for r in rows(basename + ".node")}
+    true_counts, tetgen_counts = [0] * len(upper_edges), [0] * len(upper_edges)
+    def binned(value, counts):
+        i = 0
+        while i < len(upper_edges) - 1 and value > upper_edges[i]:
+            i += 1
+        counts[i] += 1
+    for r in rows(basename + ".ele"):
+        p = [points[int(x)] for x in r[1:5]]
+        sub = lambda a, b: [a[i] - b[i] for i in range(3)]
+        cross = lambda a, b: [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+        norm = lambda a: math.sqrt(sum(x * x for x in a))
+        det = abs(sum(x * y for x, y in zip(sub(p[1], p[0]), cross(sub(p[2], p[0]), sub(p[3], p[0])))))
+        l_max = max(norm(sub(p[i], p[j])) for i in range(4) for j in range(i + 1, 4))
+        heights = []
+        for k in range(4):   # height of p_k over the opposite face
+            f = [p[i] for i in range(4) if i != k]
+            heights.append(det / norm(cross(sub(f[1], f[0]), sub(f[2], f[0]))))
+        binned(l_max / min(heights), true_counts)
+        binned(l_max / min(heights[:3]), tetgen_counts)
+    return true_counts, tetgen_counts
+
+true_counts, tetgen_counts = aspect_histograms(sys.argv[4], [1.5, 2, 2.5, 3, 4, 6, 10, 15, 25, 50, 100, 1e308])
+if tetgen_counts != histogram("Aspect ratio histogram:"):
+    errors.append("TetGen's aspect ratio variant not understood: %s vs %s" % (tetgen_counts, histogram("Aspect ratio histogram:")))
+if ours["aspect_ratio_histogram"]["counts"] != true_counts:
+    errors.append("aspect ratio histogram: ours %s, recomputed %s" % (ours["aspect_ratio_histogram"]["counts"], true_counts))
+
 # TetGen prints 5 significant digits.
 expect("smallest dihedral", ours["min_dihedral"]["min"], number("Smallest dihedral"), 5e-4 * 180)
 expect("largest dihedral", ours["max_dihedral"]["max"], number("Largest dihedral"), 5e-4 * 180)

@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <string>
 #include <thread>
 
 #include "libcore/errors.h"
+#include "libcore/util/radix_sort.h"
 
 namespace core {
 namespace {
@@ -29,18 +31,37 @@ double angle_between(const Vec3& u, const Vec3& v) {
 }
 
 // Bins by comparing cosines with the cosines of the bin edges: no trigonometry per value, and the
-// same bin acos would give except within rounding of an edge.
-struct CosineBinner {
-  std::vector<double> edge_cosines;  // interior edges only, decreasing
-
+// same bin acos would give except within rounding of an edge. A table over [-1, 1] gives the bin
+// at once for cosines whose table cell holds no edge; only cells with an edge in them compare.
+class CosineBinner {
+ public:
   explicit CosineBinner(const Histogram& bins) {
-    for (std::size_t i = 1; i + 1 < bins.edges.size(); ++i) edge_cosines.push_back(std::cos(bins.edges[i] / degrees));
+    for (std::size_t i = 1; i + 1 < bins.edges.size(); ++i) edge_cosines_.push_back(std::cos(bins.edges[i] / degrees));
+    cells_.resize(cell_count + 1);
+    for (int c = 0; c <= cell_count; ++c) {
+      // Widened a little: a cosine near a cell's end may be mapped to its neighbour by rounding.
+      const double low = cell_low(c) - 1e-12, high = cell_low(c + 1) + 1e-12;
+      const int bin_low = exact_bin(low), bin_high = exact_bin(high);
+      cells_[c] = (bin_low == bin_high) ? bin_low : -1;
+    }
   }
   std::size_t bin(double cosine) const {
-    std::size_t index = 0;
-    for (double edge : edge_cosines) index += (cosine <= edge) ? 1 : 0;
+    const double position = (cosine + 1.0) * (0.5 * cell_count);
+    const int c = position <= 0 ? 0 : (position >= cell_count ? cell_count : static_cast<int>(position));
+    const int cached = cells_[c];
+    return static_cast<std::size_t>(cached >= 0 ? cached : exact_bin(cosine));
+  }
+
+ private:
+  static constexpr int cell_count = 4096;
+  static double cell_low(int c) { return -1.0 + 2.0 * c / cell_count; }
+  int exact_bin(double cosine) const {
+    int index = 0;
+    for (double edge : edge_cosines_) index += (cosine <= edge) ? 1 : 0;
     return index;
   }
+  std::vector<double> edge_cosines_;  // interior edges only, decreasing
+  std::vector<int> cells_;            // bin of every cosine in the cell, or -1 when an edge is inside
 };
 
 struct Accumulator {
@@ -125,33 +146,54 @@ void measure_chunk(const TetMesh& mesh, std::size_t begin, std::size_t end, cons
   }
 }
 
-// Interior angles of every distinct face: faces are keyed by their sorted corners, sorted, and each
-// key is counted once, as TetGen visits each face once.
-std::vector<std::size_t> face_angle_counts(const TetMesh& mesh, const Histogram& bins) {
+// The sorted corners of every face of every tet, sorted, each distinct face once (TetGen visits each
+// face once). Three 21-bit indices pack into one key up to 2^21 points, for a radix sort.
+std::vector<std::array<int, 3>> distinct_faces(const TetMesh& mesh) {
+  auto sorted_face = [](const std::array<int, 4>& tet, int skip) {
+    std::array<int, 3> f{};
+    int k = 0;
+    for (int i = 0; i < 4; ++i)
+      if (i != skip) f[k++] = tet[i];
+    std::sort(f.begin(), f.end());
+    return f;
+  };
   std::vector<std::array<int, 3>> faces;
-  faces.reserve(mesh.tets.size() * 4);
-  for (const auto& tet : mesh.tets) {
-    for (int skip = 0; skip < 4; ++skip) {
-      std::array<int, 3> f{};
-      int k = 0;
-      for (int i = 0; i < 4; ++i)
-        if (i != skip) f[k++] = tet[i];
-      std::sort(f.begin(), f.end());
-      faces.push_back(f);
-    }
+  constexpr int bits = 21;
+  if (mesh.points.size() < (std::size_t(1) << bits)) {
+    std::vector<std::uint64_t> keys;
+    keys.reserve(mesh.tets.size() * 4);
+    for (const auto& tet : mesh.tets)
+      for (int skip = 0; skip < 4; ++skip) {
+        const auto f = sorted_face(tet, skip);
+        keys.push_back((std::uint64_t(f[0]) << (2 * bits)) | (std::uint64_t(f[1]) << bits) | std::uint64_t(f[2]));
+      }
+    radix_sort(keys, 3 * bits);
+    keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+    faces.reserve(keys.size());
+    constexpr std::uint64_t mask = (std::uint64_t(1) << bits) - 1;
+    for (std::uint64_t k : keys)
+      faces.push_back({static_cast<int>(k >> (2 * bits)), static_cast<int>((k >> bits) & mask), static_cast<int>(k & mask)});
+    return faces;
   }
+  faces.reserve(mesh.tets.size() * 4);
+  for (const auto& tet : mesh.tets)
+    for (int skip = 0; skip < 4; ++skip) faces.push_back(sorted_face(tet, skip));
   std::sort(faces.begin(), faces.end());
   faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
+  return faces;
+}
 
+// Interior angles of every distinct face, binned.
+std::vector<std::size_t> face_angle_counts(const TetMesh& mesh, const Histogram& bins) {
   const CosineBinner binner(bins);
   std::vector<std::size_t> counts(bins.counts.size(), 0);
-  for (const auto& f : faces) {
+  for (const auto& f : distinct_faces(mesh)) {
     for (int corner = 0; corner < 3; ++corner) {
       const Vec3& p = mesh.points[f[corner]];
       const Vec3 u = mesh.points[f[(corner + 1) % 3]] - p;
       const Vec3 v = mesh.points[f[(corner + 2) % 3]] - p;
-      const double lengths = norm(u) * norm(v);
-      // A zero-length side has no angle; TetGen would give 0 (acos of a clamped NaN-free value).
+      const double lengths = std::sqrt(squared_norm(u) * squared_norm(v));
+      // A zero-length side has no angle; it counts as 0 degrees.
       const double cosine = lengths > 0 ? dot(u, v) / lengths : 1.0;
       ++counts[binner.bin(cosine)];
     }

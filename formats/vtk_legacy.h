@@ -1,0 +1,132 @@
+#pragma once
+//! \file VTK legacy files (.vtk): tetrahedral unstructured grids and triangle polydata.
+//!
+//! Writers produce the VTK 4.2 layout (`CELLS n size` with a count before each cell), which every
+//! VTK since the TetGen era, ParaView and meshio read; binary data is big-endian as VTK requires,
+//! ASCII numbers round-trip doubles exactly. The reader also takes the VTK 5.1 layout
+//! (`OFFSETS`/`CONNECTIVITY` arrays, the default of VTK 9 writers and meshio).
+
+#include <cstdint>
+#include <functional>
+#include <iosfwd>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "libcore/errors.h"
+#include "libcore/surface/surface_mesh.h"
+#include "libcore/tetmesh/tet_mesh.h"
+
+namespace formats {
+
+//! A scalar per cell, as VTK cell data holds it.
+struct CellField {
+  std::string name;
+  std::vector<double> values;  //!< one value per cell
+  bool is_integer = false;     //!< stored as an integer type in the file (or to be written as one)
+};
+
+struct VtkWriteOptions {
+  bool is_binary = true;   //!< BINARY (big-endian) or ASCII
+  std::string provenance;  //!< becomes the title line: one line, truncated to 255 bytes
+};
+
+//! \brief Writes `mesh` as a legacy VTK unstructured grid of tetrahedra (VTK_TETRA = 10).
+//! Points are written as double (mm). With mesh.has_region(), attribute 0 becomes int cell data
+//! "region"; `extra` fields follow as cell data. A field (or region) is written as int when every
+//! value is an integer in the 32-bit range, as double otherwise, so no value is ever lost. The first
+//! array is SCALARS (the active one), the others a FIELD, which VTK's readers always read in full.
+//! Tet attributes after the first, point attributes and markers are not written (pass them in `extra`).
+//! \pre every `extra` field has mesh.n_tets() values (std::invalid_argument otherwise)
+//! \throw OutputError if the stream fails
+void write_vtk_tets(const core::TetMesh& mesh, std::ostream& out, const VtkWriteOptions& options,
+                    const std::vector<CellField>& extra = {});
+
+//! \brief Writes `mesh` as legacy VTK POLYDATA with triangles as POLYGONS. `region` and `region2`
+//! become int cell data, `quality` double point data.
+//! \pre region/region2/quality are empty or have one value per triangle/vertex (std::invalid_argument)
+//! \throw OutputError if the stream fails
+void write_vtk_polydata(const core::SurfaceMesh& mesh, std::ostream& out, const VtkWriteOptions& options);
+
+//! \brief Reads a legacy VTK UNSTRUCTURED_GRID (ASCII or BINARY; VTK 4.2 or 5.1 cell layout).
+//! Only tetrahedra are kept; other cells are skipped and counted in one core::log::warn. Points of
+//! skipped cells stay, so indices are those of the file. The region (tet attribute 0) is the cell
+//! array "region", or failing that one of the usual names of other tools ("cell_scalars" from
+//! TetGen -k, "gmsh:physical", "medit:ref", "tetgen:ref", "CellEntityIds", "MaterialIds").
+//! Single-component cell arrays (SCALARS, FIELD arrays) restricted to the tets go to `fields`.
+//! Point data is parsed and ignored. `name` names the input in errors.
+//! \throw ParseError naming `name` and the line (ASCII) or byte offset (binary) for: not a VTK file,
+//! a dataset other than UNSTRUCTURED_GRID, truncated data, a bad number or keyword, counts that the
+//! file cannot hold, a point index out of range, a non-finite coordinate
+//! \bug string, variant and unicode arrays are refused; polyhedron face streams are not read
+core::TetMesh read_vtk(std::istream& in, const std::string& name, std::vector<CellField>* fields = nullptr);
+
+//! \brief read_vtk() on a file; "-" reads stdin.
+//! \throw InputError if the file cannot be opened or read, and what read_vtk() throws
+core::TetMesh read_vtk_file(const std::string& path, std::vector<CellField>* fields = nullptr);
+
+//! Internals shared by vtk_legacy.cpp and vtu.cpp; not for tools.
+namespace vtk_detail {
+
+enum class ScalarKind { real, signed_integer, unsigned_integer };
+struct ScalarType {
+  ScalarKind kind = ScalarKind::real;
+  int size = 8;  //!< bytes: 1, 2, 4 or 8
+};
+
+//! The `size` bytes at `p` as an unsigned integer, from big- or little-endian order.
+std::uint64_t load_bits(const char* p, int size, bool is_big_endian);
+//! The value whose bytes load_bits() returned, as a double (integers above 2^53 round).
+double bits_to_double(std::uint64_t bits, ScalarType type);
+//! The same as an int64; false for a real type or an unsigned value beyond the int64 range.
+bool bits_to_int64(std::uint64_t bits, ScalarType type, std::int64_t& value);
+
+//! Where value `index` of some array is in the file, for error messages.
+using Locator = std::function<core::Location(std::size_t index)>;
+
+//! Cells as VTK 5.1 and VTK XML store them.
+struct VtkCells {
+  std::vector<std::int64_t> offsets;  //!< n_cells + 1 entries; cell c is [offsets[c], offsets[c+1])
+  std::vector<std::int64_t> connectivity;
+  std::vector<std::int64_t> types;  //!< VTK cell type per cell
+  Locator locate_offset;            //!< where offsets[i] is
+  Locator locate_index;             //!< where connectivity[i] is
+};
+
+//! A cell data array, values tuple by tuple.
+struct VtkArray {
+  std::string name;
+  int components = 1;
+  bool is_integer = false;
+  std::vector<double> values;             //!< n_cells x components
+  std::function<core::Location()> where;  //!< the array in the file; called only for an error
+};
+
+//! \brief Keeps the tetrahedra of `cells`, picks the region array and fills `fields`.
+//! \throw ParseError for a bad offset, a tet without 4 points, a point index out of range, an
+//! array of the wrong size, or a non-finite point (located with `locate_point(point index)`)
+core::TetMesh assemble_tet_mesh(std::vector<core::Vec3> points, const Locator& locate_point, const VtkCells& cells,
+                                std::vector<VtkArray> arrays, const std::string& name, std::vector<CellField>* fields);
+
+//! A whole input in memory. Files are read into storage that is not zero-filled first: for inputs of
+//! hundreds of megabytes, touching the memory once instead of twice is measurable.
+struct Input {
+  std::string stream_text;             //!< the text when read from a stream
+  std::unique_ptr<char[]> file_bytes;  //!< the text when read from a file
+  std::size_t file_size = 0;
+  std::string_view text() const {
+    return file_bytes ? std::string_view(file_bytes.get(), file_size) : std::string_view(stream_text);
+  }
+};
+//! The whole stream in memory. \throw InputError naming `name` if reading fails
+Input read_all(std::istream& in, const std::string& name);
+//! The whole file ("-" = stdin) in memory. \throw InputError naming `path`
+Input read_all_file(const std::string& path);
+//! Name used in errors for stdin.
+inline constexpr const char* stdin_name = "<stdin>";
+//! 1-based line of byte `pos` in `text`.
+std::int64_t line_of(std::string_view text, std::size_t pos);
+
+}  // namespace vtk_detail
+}  // namespace formats

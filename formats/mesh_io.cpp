@@ -12,6 +12,7 @@
 #include "formats/tetgen.h"
 #include "formats/vtu.h"
 #include "libcore/errors.h"
+#include "libcore/io/atomic_output.h"
 
 namespace formats {
 namespace {
@@ -88,12 +89,51 @@ core::SurfaceMesh read_surface(const std::string& path) {
 
 void write_surface(const core::SurfaceMesh& mesh, const std::string& path, const SurfaceWriteOptions& options) {
   const std::string ext = extension_of(path);
+  if (ext == ".vtk") {
+    VtkWriteOptions vtk;
+    vtk.is_binary = !options.is_ascii;
+    vtk.provenance = options.provenance;
+    core::io::AtomicOutput out(path, vtk.is_binary);
+    write_vtk_polydata(mesh, out.stream(), vtk);
+    out.commit();
+    return;
+  }
   if (path != "-" && ext != ".ply")
-    throw core::UsageError("unknown surface format '" + ext + "' for output (expected .ply)", {path});
+    throw core::UsageError("unknown surface format '" + ext + "' for output (expected .ply or .vtk)", {path});
   PlyWriteOptions ply;
   ply.is_ascii = options.is_ascii;
   ply.provenance = options.provenance;
   write_ply_file(mesh, path, ply);
+}
+
+bool is_tet_mesh_path(const std::string& path) {
+  const std::string ext = extension_of(path);
+  for (const auto& format : tet_formats())
+    if (ext == format.extension) return true;
+  return false;
+}
+
+void write_tet_mesh(const core::TetMesh& mesh, const std::string& path, const TetWriteOptions& options) {
+  const std::string ext = extension_of(path);
+  if (ext == ".vtk" || path == "-") {
+    VtkWriteOptions vtk;
+    vtk.is_binary = !options.is_ascii;
+    vtk.provenance = options.provenance;
+    core::io::AtomicOutput out(path, vtk.is_binary);
+    write_vtk_tets(mesh, out.stream(), vtk);
+    out.commit();
+    return;
+  }
+  if (ext == ".vtu" || ext == ".ply")
+    throw core::UsageError("cannot write a tet mesh as '" + ext + "' (use .vtk or a TetGen basename)", {path});
+  // TetGen: "X.1.node" and "X.1.ele" name the basename "X.1"; "X.1" (numeric or no extension) is one.
+  std::string basename = path;
+  if (ext == ".node" || ext == ".ele" || ext == ".face") basename = path.substr(0, path.size() - ext.size());
+  TetgenWriteOptions tetgen;
+  tetgen.provenance = options.provenance;
+  core::io::OutputSet outputs;
+  write_tetgen_mesh(mesh, basename, outputs, tetgen);
+  outputs.commit_all();
 }
 
 }  // namespace formats

@@ -25,9 +25,21 @@ struct SurfaceWriteOptions {
   bool is_ascii = false;
   std::string provenance;
 };
-//! Writes a surface by extension (.ply; "-" = binary PLY on stdout), atomically.
+//! Writes a surface by extension (.ply, or .vtk polydata; "-" = binary PLY on stdout), atomically.
 //! \throw core::UsageError for an unknown extension, core::OutputError when writing fails
 void write_surface(const core::SurfaceMesh& mesh, const std::string& path, const SurfaceWriteOptions& options);
+
+struct TetWriteOptions {
+  bool is_ascii = false;  //!< legacy VTK only; TetGen files are text
+  std::string provenance;
+};
+//! Writes a tet mesh by extension, atomically: ".vtk" (legacy unstructured grid, "-" = stdout) or a
+//! TetGen basename ("X.1", or "X.1.node"/"X.1.ele": X.1.node, X.1.ele and X.1.face when the mesh has faces).
+//! \throw core::UsageError for an unknown extension, core::OutputError when writing fails
+void write_tet_mesh(const core::TetMesh& mesh, const std::string& path, const TetWriteOptions& options);
+
+//! Whether `path` names a tet mesh by its extension (.ele, .node, .face, .vtu, .vtk) rather than a surface.
+bool is_tet_mesh_path(const std::string& path);
 
 //! Lower-case extension with its dot (".ele"), or "" when the name has none.
 std::string extension_of(const std::string& path);

@@ -7,3 +7,4 @@ function(add_tool name)
 endfunction()
 
 add_tool(tetquality)
+add_tool(meshconvert)

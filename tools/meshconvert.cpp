@@ -1,0 +1,44 @@
+// meshconvert: a surface or tet mesh from one format into another (PLY, legacy VTK, VTU, TetGen),
+// e.g. TetGen output into .vtk for ParaView.
+
+#include "formats/mesh_io.h"
+#include "libcore/cli/tool_main.h"
+#include "libcore/errors.h"
+
+namespace {
+
+core::cli::Spec spec() {
+  return core::cli::Spec("meshconvert", "convert a surface or a tet mesh between formats")
+      .input("input", "surface (.ply) or tet mesh (TetGen basename, .ele/.node, .vtk, .vtu; '-' = stdin)")
+      .output("output: .ply or .vtk for surfaces; .vtk or a TetGen basename (X.1, X.1.node) for tet meshes")
+      .flag("ascii", "write ASCII PLY or VTK instead of binary")
+      .example("meshconvert spleen.1 -o spleen.vtk")
+      .example("meshconvert skull.ply -o skull.vtk --ascii");
+}
+
+void run(const core::cli::Args& args, core::cli::Report& report) {
+  const std::string& input = args.input();
+  const std::string& output = args.output();
+  // Only .ply (and stdin, PLY being the format that streams) holds a surface; anything else is a tet
+  // mesh, TetGen basenames included.
+  const bool is_tet_input = input != "-" && formats::extension_of(input) != ".ply";
+  if (is_tet_input) {
+    const core::TetMesh mesh = formats::read_tet_mesh(input);
+    if (mesh.tets.empty()) throw core::InputError("mesh has no tetrahedra", {input});
+    formats::write_tet_mesh(mesh, output, {args.flag("ascii"), args.provenance()});
+    report.add("points", mesh.n_points());
+    report.add("tets", mesh.n_tets());
+    report.add("faces", mesh.faces.size());
+  } else {
+    const core::SurfaceMesh mesh = formats::read_surface(input);
+    if (mesh.triangles.empty()) throw core::InputError("surface has no triangles", {input == "-" ? "stdin" : input});
+    formats::write_surface(mesh, output, {args.flag("ascii"), args.provenance()});
+    report.add("points", mesh.n_vertices());
+    report.add("triangles", mesh.n_triangles());
+  }
+  report.add("output", output);
+}
+
+}  // namespace
+
+CORE_TOOL_MAIN(spec, run)

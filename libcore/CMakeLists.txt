@@ -1,16 +1,8 @@
 configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/libcore/version.h @ONLY)
 
-add_library(medmesh_core
-  cli/args.cpp
-  cli/spec.cpp
-  cli/report.cpp
-  cli/tool_main.cpp
-  cli/progress.cpp
-  io/atomic_output.cpp
-  io/log.cpp
-  tetmesh/tet_quality.cpp
-  tetmesh/quality_report.cpp
-)
+# Every .cpp under libcore/ (cli/, io/, tetmesh/, surface/, volume/...) is part of the library.
+file(GLOB_RECURSE MEDMESH_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(medmesh_core ${MEDMESH_CORE_SOURCES})
 add_library(medmesh::core ALIAS medmesh_core)
 set_target_properties(medmesh_core PROPERTIES EXPORT_NAME core OUTPUT_NAME medmesh_core)
 target_include_directories(medmesh_core PUBLIC

@@ -12,7 +12,6 @@
 #include "formats/tetgen.h"
 #include "formats/vtu.h"
 #include "libcore/errors.h"
-#include "libcore/io/atomic_output.h"
 
 namespace formats {
 namespace {
@@ -90,12 +89,7 @@ core::SurfaceMesh read_surface(const std::string& path) {
 void write_surface(const core::SurfaceMesh& mesh, const std::string& path, const SurfaceWriteOptions& options) {
   const std::string ext = extension_of(path);
   if (ext == ".vtk") {
-    VtkWriteOptions vtk;
-    vtk.is_binary = !options.is_ascii;
-    vtk.provenance = options.provenance;
-    core::io::AtomicOutput out(path, vtk.is_binary);
-    write_vtk_polydata(mesh, out.stream(), vtk);
-    out.commit();
+    write_vtk_polydata_file(mesh, path, {!options.is_ascii, options.provenance});
     return;
   }
   if (path != "-" && ext != ".ply")
@@ -116,12 +110,7 @@ bool is_tet_mesh_path(const std::string& path) {
 void write_tet_mesh(const core::TetMesh& mesh, const std::string& path, const TetWriteOptions& options) {
   const std::string ext = extension_of(path);
   if (ext == ".vtk" || path == "-") {
-    VtkWriteOptions vtk;
-    vtk.is_binary = !options.is_ascii;
-    vtk.provenance = options.provenance;
-    core::io::AtomicOutput out(path, vtk.is_binary);
-    write_vtk_tets(mesh, out.stream(), vtk);
-    out.commit();
+    write_vtk_tets_file(mesh, path, {!options.is_ascii, options.provenance});
     return;
   }
   if (ext == ".vtu" || ext == ".ply")

@@ -1,5 +1,7 @@
 #include "formats/vtk_legacy.h"
 
+#include "libcore/io/atomic_output.h"
+
 #include <sys/stat.h>
 
 #include <algorithm>
@@ -1051,6 +1053,19 @@ void write_vtk_polydata(const core::SurfaceMesh& mesh, std::ostream& out, const 
   write_arrays(writer, "CELL_DATA", n_triangles, cell_columns);
   if (!mesh.quality.empty()) write_arrays(writer, "POINT_DATA", mesh.n_vertices(), {{"quality", mesh.quality, false}});
   writer.finish();
+}
+
+void write_vtk_tets_file(const core::TetMesh& mesh, const std::string& path, const VtkWriteOptions& options,
+                         const std::vector<CellField>& extra) {
+  core::io::AtomicOutput out(path, options.is_binary);
+  write_vtk_tets(mesh, out.stream(), options, extra);
+  out.commit();
+}
+
+void write_vtk_polydata_file(const core::SurfaceMesh& mesh, const std::string& path, const VtkWriteOptions& options) {
+  core::io::AtomicOutput out(path, options.is_binary);
+  write_vtk_polydata(mesh, out.stream(), options);
+  out.commit();
 }
 
 core::TetMesh read_vtk(std::istream& in, const std::string& name, std::vector<CellField>* fields) {

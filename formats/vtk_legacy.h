@@ -49,6 +49,12 @@ void write_vtk_tets(const core::TetMesh& mesh, std::ostream& out, const VtkWrite
 //! \throw OutputError if the stream fails
 void write_vtk_polydata(const core::SurfaceMesh& mesh, std::ostream& out, const VtkWriteOptions& options);
 
+//! write_vtk_tets() / write_vtk_polydata() into a file, atomically ("-" = stdout; binary refused on a
+//! terminal). \throw OutputError naming the file
+void write_vtk_tets_file(const core::TetMesh& mesh, const std::string& path, const VtkWriteOptions& options,
+                         const std::vector<CellField>& extra = {});
+void write_vtk_polydata_file(const core::SurfaceMesh& mesh, const std::string& path, const VtkWriteOptions& options);
+
 //! \brief Reads a legacy VTK UNSTRUCTURED_GRID (ASCII or BINARY; VTK 4.2 or 5.1 cell layout).
 //! Only tetrahedra are kept; other cells are skipped and counted in one core::log::warn. Points of
 //! skipped cells stay, so indices are those of the file. The region (tet attribute 0) is the cell

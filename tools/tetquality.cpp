@@ -5,7 +5,6 @@
 #include "formats/vtk_legacy.h"
 #include "libcore/cli/tool_main.h"
 #include "libcore/errors.h"
-#include "libcore/io/atomic_output.h"
 #include "libcore/tetmesh/quality_report.h"
 #include "libcore/tetmesh/tet_quality.h"
 
@@ -61,12 +60,8 @@ void run(const core::cli::Args& args, core::cli::Report& report) {
     const core::QualityReport quality = core::measure_quality(mesh, options, args.progress("measuring " + input));
 
     if (wants_per_element) {
-      formats::VtkWriteOptions vtk;
-      vtk.is_binary = !args.flag("ascii");
-      vtk.provenance = args.provenance();
-      core::io::AtomicOutput out(args.get<std::string>("per-element"), vtk.is_binary);
-      formats::write_vtk_tets(mesh, out.stream(), vtk, per_element_fields(per_tet));
-      out.commit();
+      formats::write_vtk_tets_file(mesh, args.get<std::string>("per-element"), {!args.flag("ascii"), args.provenance()},
+                                   per_element_fields(per_tet));
     }
     nlohmann::json j = core::quality_to_json(quality);
     j["input"] = input;

@@ -1,4 +1,5 @@
 #include "formats/vtk_legacy.h"
+#include "formats/vtk_detail.h"
 
 #include "libcore/io/atomic_output.h"
 

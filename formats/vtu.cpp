@@ -1,5 +1,7 @@
 #include "formats/vtu.h"
 
+#include "formats/vtk_detail.h"
+
 #include <zlib.h>
 
 #include <algorithm>

@@ -26,6 +26,14 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json 3 CONFIG REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(Threads REQUIRED)
+# OpenVDB (Debian libopenvdb-dev) ships only a find module, beside its other CMake files; it needs
+# TBB, Blosc and Boost.Iostreams. Linked PRIVATE by medmesh_core and medmesh_formats: no public header
+# includes it (see libcore/volume/vdb_access.h).
+list(APPEND CMAKE_MODULE_PATH /usr/lib/x86_64-linux-gnu/cmake/OpenVDB)
+# FindOpenVDB sets BUILD_SHARED_LIBS ON as a side effect (for Boost); keep ours as it was.
+set(MEDMESH_SAVED_SHARED_LIBS "${BUILD_SHARED_LIBS}")
+find_package(OpenVDB REQUIRED)
+set(BUILD_SHARED_LIBS "${MEDMESH_SAVED_SHARED_LIBS}")
 
 add_subdirectory(libcore)
 add_subdirectory(formats)

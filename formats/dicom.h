@@ -1,7 +1,13 @@
 #pragma once
 //! \file DICOM series (through GDCM): finding series in folders, files or a DICOMDIR, and reading one
 //! into a DenseVolume with the patient-coordinate geometry. Patient-identifying attributes never
-//! leave this module unless the caller lists them in DicomReadOptions::keep_phi.
+//! leave this module unless the caller lists them in DicomReadOptions::keep_phi: metadata is a
+//! whitelist, and errors and warnings name files and tags, never values (GDCM's own trace output,
+//! which may quote values, is switched off).
+//!
+//! Every transfer syntax GDCM decodes is read (uncompressed little/big endian, implicit VR, deflate,
+//! RLE, JPEG baseline/extended/lossless, JPEG-LS, JPEG 2000). Greyscale only (MONOCHROME1/2, one
+//! sample per pixel), 1/8/16/32 bits allocated, any BitsStored/HighBit.
 
 #include <array>
 #include <cstddef>
@@ -33,20 +39,43 @@ struct DicomScan {
 //! DICOM file GDCM can read).
 bool is_dicom_input(const std::string& path);
 
-//! Groups every image of `inputs` (folders searched recursively, files, DICOMDIRs) by
-//! SeriesInstanceUID. \throw core::InputError when an input is missing or no DICOM image is found
+//! Groups every image of `inputs` (folders searched recursively, files, DICOMDIRs: a file whose name
+//! contains "DICOMDIR", read for the files it refers to) by SeriesInstanceUID; series sorted by UID.
+//! Files that are not DICOM or hold no image are counted in skipped_files; a second copy of a
+//! SOPInstanceUID is ignored. Reads headers only (GDCM stops before the pixel data).
+//! \throw core::InputError when an input is missing or no DICOM image is found (naming the input)
 DicomScan scan_dicom(const std::vector<std::string>& inputs);
 
 struct DicomReadOptions {
   bool is_strict = false;             //!< uneven spacing, missing or duplicated slices are errors
-  std::vector<std::string> keep_phi;  //!< attribute keywords the user asked to keep (--keep-phi)
+  std::vector<std::string> keep_phi;  //!< attribute keywords the user asked to keep (--keep-phi), e.g. "PatientID"
   std::size_t max_voxels = std::size_t(1) << 31;  //!< refuse larger volumes before allocating
 };
 
-//! Reads series `index` (1-based, as DicomSeriesInfo::index) of `scan`: slices sorted by position on
-//! the slice normal, geometry from ImageOrientationPatient/ImagePositionPatient/PixelSpacing,
-//! rescale applied, MONOCHROME1 inverted; multi-frame objects read as one volume.
-//! \throw core::InputError for unreadable, inconsistent or unsupported data (naming file and tag)
+//! Reads series `index` (1-based, as DicomSeriesInfo::index) of `scan` into an `image` volume
+//! (float scanner values: RescaleSlope/Intercept of each slice or frame applied; MONOCHROME1 stored
+//! values inverted over the stored range first, so that brighter is higher), or, for Modality SEG,
+//! a `labels` volume (BINARY/FRACTIONAL frames mark their ReferencedSegmentNumber, LABELMAP values
+//! are labels; metadata "segment.<n>" = SegmentLabel).
+//!
+//! Slices (files, or frames of multi-frame objects: enhanced CT/MR functional groups, RT dose
+//! GridFrameOffsetVector) are sorted by ImagePositionPatient projected on the slice normal
+//! (row cosine x column cosine). Geometry: direction columns = row cosine, column cosine,
+//! unit(last position - first position) (sheared for a tilted gantry); spacing = (PixelSpacing[1],
+//! PixelSpacing[0], distance first-last / steps); origin = first position. Irregular sampling is a
+//! warning (an InputError with is_strict), naming the gap in mm: a gap of about k x spacing leaves
+//! k - 1 slices filled with the series' lowest value (labels: 0), so every acquired slice keeps its
+//! position; of slices at a repeated position the first (lowest InstanceNumber) is kept; uneven
+//! gaps are spread evenly between the first and last slice.
+//!
+//! Metadata: source and source_format = "dicom", modality, series_description, series_uid,
+//! manufacturer_model, slices (positions read), dicom.transfer_syntax, dicom.missing_slices, and
+//! "dicom.<Keyword>" for each keyword of options.keep_phi present in the first file.
+//! Memory: the volume plus one decoded file.
+//! \throw core::InputError for unreadable, inconsistent or unsupported data (naming file and tag):
+//! truncated pixel data, different Rows/Columns/orientation/PixelSpacing between slices, colour
+//! images, a volume over max_voxels (checked before allocating)
+//! \throw core::UsageError for a keep_phi keyword the DICOM dictionary does not know
 core::DenseVolume read_dicom_series(const DicomScan& scan, int index, const DicomReadOptions& options);
 
 }  // namespace formats

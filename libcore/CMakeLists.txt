@@ -11,6 +11,7 @@ target_include_directories(medmesh_core PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/medmesh>)
 target_link_libraries(medmesh_core PUBLIC nlohmann_json::nlohmann_json Threads::Threads
                                    PRIVATE CLI11::CLI11)
+target_link_libraries(medmesh_core PRIVATE OpenVDB::openvdb)  # volume/volume.cpp only
 medmesh_warnings(medmesh_core)
 
 install(TARGETS medmesh_core EXPORT medmeshTargets

@@ -40,3 +40,10 @@ if(OpenMesh_FOUND AND TARGET ply_openmesh_test AND TARGET OpenMeshCore)
   target_link_libraries(ply_openmesh_test PRIVATE OpenMeshCore)
   target_compile_definitions(ply_openmesh_test PRIVATE MEDMESH_HAS_OPENMESH=1)
 endif()
+
+# Tests that reach the OpenVDB grid behind core::Volume (libcore/volume/vdb_access.h).
+foreach(test volume_test vdb_test)
+  if(TARGET ${test})
+    target_link_libraries(${test} PRIVATE OpenVDB::openvdb)
+  endif()
+endforeach()

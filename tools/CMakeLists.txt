@@ -8,3 +8,5 @@ endfunction()
 
 add_tool(tetquality)
 add_tool(meshconvert)
+add_tool(dcm2vol)
+add_tool(volinfo)

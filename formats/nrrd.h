@@ -1,0 +1,32 @@
+#pragma once
+//! \file NRRD (`.nrrd` with attached data, `.nhdr` with a detached data file), including 3D Slicer
+//! segmentations (`.seg.nrrd`).
+//!
+//! Reads: NRRD0001..NRRD0005; dimension 2 to 4 (one non-spatial axis at most: a `kinds` entry such as
+//! list/vector/time, or `none` in `space directions`, read one frame at a time, see
+//! VolumeReadOptions::frame); every scalar type name of the spec (int8 ... uint64, float, double);
+//! encoding raw, gzip/gz, ascii/text/txt; endian; line skip, byte skip (-1 = data at the end);
+//! `data file` (relative to the header); `space` with `space directions` and `space origin`, or
+//! per-axis `spacings`; `space units` mm, m, cm, um.
+//!
+//! World coordinates: converted to LPS (patient: x to the left, y to the back, z up), the frame DICOM
+//! and every medmesh volume use. `space: right-anterior-superior` (RAS, 3D Slicer's world) negates x
+//! and y, LAS negates y; LPS and spaces without a patient frame (scanner-xyz, 3D-right-handed) are
+//! kept as given.
+//!
+//! Slicer segmentations: `Segment<N>_Name` / `Segment<N>_LabelValue` pairs (the label-map form)
+//! become metadata "segment.<label>" = name, and the volume defaults to labels.
+//! \bug encodings bzip2 and hex, `data file: LIST` and file-name patterns are not supported;
+//! `axis mins` is ignored (use `space origin`)
+
+#include <string>
+
+#include "formats/volume_options.h"
+#include "libcore/volume/dense_volume.h"
+
+namespace formats {
+
+//! \throw core::InputError / core::ParseError naming the header or data file and the line or byte
+core::DenseVolume read_nrrd(const std::string& path, const VolumeReadOptions& options = {});
+
+}  // namespace formats

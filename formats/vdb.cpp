@@ -1,0 +1,278 @@
+#include "formats/vdb.h"
+
+#include <openvdb/io/Stream.h>
+#include <openvdb/openvdb.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <iterator>
+#include <sstream>
+
+#include "libcore/errors.h"
+#include "libcore/io/atomic_output.h"
+#include "libcore/io/log.h"
+#include "libcore/version.h"
+#include "libcore/volume/vdb_access.h"
+
+namespace formats {
+namespace {
+
+// OpenVDB's magic number 0x56444220 (" BDV"), written as a little-endian int64.
+constexpr unsigned char vdb_magic[8] = {0x20, 0x42, 0x44, 0x56, 0, 0, 0, 0};
+
+// Metadata keys the writer owns; on reading they become geometry (or are OpenVDB's own).
+bool is_reserved_key(const std::string& key) {
+  static const char* const reserved[] = {"name", "class", "creator", "dimensions", "spacing", "origin",
+                                         "direction", "is_local_space", "is_saved_as_half_float",
+                                         "value_type", "vector_type", "medmesh_version"};
+  for (const char* r : reserved)
+    if (key == r) return true;
+  return key.rfind("file_", 0) == 0;  // statistics the OpenVDB writer adds (file_bbox_min ...)
+}
+
+std::string direction_text(const std::array<double, 9>& direction) {
+  std::string text;
+  char buffer[32];
+  for (double d : direction) {
+    std::snprintf(buffer, sizeof buffer, "%.17g", d);
+    text += (text.empty() ? "" : " ") + std::string(buffer);
+  }
+  return text;
+}
+
+bool parse_direction(const std::string& text, std::array<double, 9>& direction) {
+  std::istringstream in(text);
+  for (double& d : direction)
+    if (!(in >> d) || !std::isfinite(d)) return false;
+  std::string rest;
+  return !(in >> rest);
+}
+
+// FNV-1a over the bytes, with a seed: two seeds give the 128 bits of the replacement UUID.
+std::uint64_t fnv1a(const std::string& bytes, std::size_t from, std::uint64_t seed) {
+  std::uint64_t h = seed;
+  for (std::size_t i = from; i < bytes.size(); ++i) {
+    h ^= static_cast<unsigned char>(bytes[i]);
+    h *= 0x100000001b3ULL;
+  }
+  return h;
+}
+
+bool is_uuid_at(const std::string& bytes, std::size_t at) {
+  if (at + 36 > bytes.size()) return false;
+  for (std::size_t i = 0; i < 36; ++i) {
+    const char c = bytes[at + i];
+    const bool is_dash = i == 8 || i == 13 || i == 18 || i == 23;
+    if (is_dash ? c != '-' : !std::isxdigit(static_cast<unsigned char>(c))) return false;
+  }
+  return true;
+}
+
+// The header is magic (8), file version (4), library major and minor (4 + 4), a grid-offsets flag
+// (1), then the UUID as 36 characters. It is random per write; make it a function of the content.
+void make_uuid_deterministic(std::string& bytes) {
+  constexpr std::size_t at = 21;
+  if (!is_uuid_at(bytes, at)) throw core::OutputError("unexpected VDB header layout (no UUID at byte 21)");
+  const std::uint64_t a = fnv1a(bytes, at + 36, 0xcbf29ce484222325ULL);
+  const std::uint64_t b = fnv1a(bytes, at + 36, 0x84222325cbf29ce4ULL);
+  char hex[33];
+  std::snprintf(hex, sizeof hex, "%016llx%016llx", static_cast<unsigned long long>(a),
+                static_cast<unsigned long long>(b));
+  hex[12] = '8';  // RFC 9562 version 8 ("custom"), variant 10xx
+  hex[16] = "89ab"[(hex[16] - '0') & 3];
+  const std::string h(hex, 32);
+  const std::string uuid = h.substr(0, 8) + "-" + h.substr(8, 4) + "-" + h.substr(12, 4) + "-" + h.substr(16, 4) +
+                           "-" + h.substr(20, 12);
+  bytes.replace(at, 36, uuid);
+}
+
+openvdb::Vec3d vec3(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
+
+// The geometry a linear transform describes: row a of OpenVDB's matrix is axis a times its spacing.
+core::GridGeometry geometry_of(const openvdb::math::Transform& transform, const std::string& name) {
+  if (!transform.isLinear()) throw core::InputError("grid transform is not linear (frustum maps are not supported)", {name});
+  const openvdb::math::Mat4d m = transform.baseMap()->getAffineMap()->getMat4();
+  core::GridGeometry g;
+  for (int axis = 0; axis < 3; ++axis) {
+    const openvdb::Vec3d row(m(axis, 0), m(axis, 1), m(axis, 2));
+    const double length = row.length();
+    if (!(length > 0)) throw core::InputError("grid transform is singular", {name});
+    g.spacing[static_cast<std::size_t>(axis)] = length;
+    for (int c = 0; c < 3; ++c) g.direction[static_cast<std::size_t>(c * 3 + axis)] = row[c] / length;
+  }
+  for (int c = 0; c < 3; ++c) g.origin[static_cast<std::size_t>(c)] = m(3, c);
+  return g;
+}
+
+bool is_same_map(const openvdb::math::Transform& a, const openvdb::math::Transform& b) {
+  const openvdb::math::Mat4d ma = a.baseMap()->getAffineMap()->getMat4();
+  const openvdb::math::Mat4d mb = b.baseMap()->getAffineMap()->getMat4();
+  double scale = 0, difference = 0;
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) {
+      scale = std::max(scale, std::abs(ma(r, c)));
+      difference = std::max(difference, std::abs(ma(r, c) - mb(r, c)));
+    }
+  return difference <= 1e-9 * std::max(scale, 1.0);
+}
+
+template <class MetaT>
+const MetaT* meta_of(const openvdb::GridBase& grid, const std::string& key) {
+  auto meta = grid.getMetadata<MetaT>(key);
+  return meta ? meta.get() : nullptr;
+}
+
+core::Volume volume_from(openvdb::GridBase::Ptr grid, const std::string& name) {
+  if (!grid->isType<openvdb::FloatGrid>() && !grid->isType<openvdb::Int32Grid>())
+    throw core::InputError("unexpected grid type " + grid->type() + " (medmesh volumes are float or int32)", {name});
+
+  const openvdb::math::Transform& transform = grid->constTransform();
+  core::GridGeometry geometry = geometry_of(transform, name);
+  // The writer's metadata keeps the source's numbers exactly; use them when they describe this map.
+  const auto spacing = grid->getMetadata<openvdb::Vec3DMetadata>("spacing");
+  const auto origin = grid->getMetadata<openvdb::Vec3DMetadata>("origin");
+  const auto direction = grid->getMetadata<openvdb::StringMetadata>("direction");
+  if (spacing && origin && direction) {
+    core::GridGeometry stated = geometry;
+    for (int a = 0; a < 3; ++a) {
+      stated.spacing[static_cast<std::size_t>(a)] = spacing->value()[a];
+      stated.origin[static_cast<std::size_t>(a)] = origin->value()[a];
+    }
+    if (parse_direction(direction->value(), stated.direction)) {
+      try {
+        if (is_same_map(*core::VdbAccess::transform_of(stated), transform)) geometry = stated;
+      } catch (const core::InputError&) {
+        // singular stated geometry: keep the transform's
+      }
+    }
+  }
+
+  if (const auto dimensions = grid->getMetadata<openvdb::Vec3IMetadata>("dimensions")) {
+    for (int a = 0; a < 3; ++a) {
+      const int n = dimensions->value()[a];
+      if (n < 0) throw core::InputError("negative dimension in the grid metadata", {name});
+      geometry.size[static_cast<std::size_t>(a)] = n;
+    }
+  } else {
+    const openvdb::CoordBBox box = grid->evalActiveVoxelBoundingBox();
+    if (!box.empty()) {
+      if (box.min().x() < 0 || box.min().y() < 0 || box.min().z() < 0)
+        throw core::InputError("grid has voxels at negative indices and no medmesh dimensions", {name});
+      for (int a = 0; a < 3; ++a) geometry.size[static_cast<std::size_t>(a)] = box.max()[a] + 1;
+    }
+  }
+
+  std::map<std::string, std::string> metadata;
+  for (auto it = grid->beginMeta(); it != grid->endMeta(); ++it) {
+    if (is_reserved_key(it->first) || !it->second) continue;
+    if (it->second->typeName() == openvdb::StringMetadata::staticTypeName()) {
+      metadata[it->first] = static_cast<const openvdb::StringMetadata&>(*it->second).value();
+    } else {
+      metadata[it->first] = it->second->str();
+    }
+  }
+
+  if (auto image = openvdb::GridBase::grid<openvdb::FloatGrid>(grid)) {
+    if (image->background() != 0.0f) core::log::warn("grid background is not 0 (" + name + ")");
+  } else if (auto labels = openvdb::GridBase::grid<openvdb::Int32Grid>(grid)) {
+    if (labels->background() != 0) core::log::warn("grid background is not 0 (" + name + ")");
+  }
+  try {
+    return core::VdbAccess::make(grid, geometry, std::move(metadata));
+  } catch (const core::InputError& error) {
+    throw core::InputError(error.what(), {name});
+  }
+}
+
+openvdb::GridBase::Ptr pick_grid(const openvdb::GridPtrVec& grids, const std::string& name) {
+  if (grids.empty()) throw core::InputError("VDB file holds no grid", {name});
+  if (grids.size() == 1) return grids.front();
+  for (const char* wanted : {"labels", "image"})
+    for (const auto& grid : grids)
+      if (grid && grid->getName() == wanted) return grid;
+  throw core::InputError("VDB file holds " + std::to_string(grids.size()) +
+                             " grids and none is named image or labels (medmesh volumes hold one)",
+                         {name});
+}
+
+}  // namespace
+
+bool is_vdb_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  unsigned char head[8];
+  if (!in.read(reinterpret_cast<char*>(head), sizeof head)) return false;
+  return std::equal(std::begin(head), std::end(head), std::begin(vdb_magic));
+}
+
+core::Volume read_vdb(std::istream& in, const std::string& name) {
+  core::ensure_openvdb();
+  unsigned char head[8] = {};
+  in.read(reinterpret_cast<char*>(head), sizeof head);
+  if (in.gcount() != 8 || !std::equal(std::begin(head), std::end(head), std::begin(vdb_magic)))
+    throw core::InputError("not a VDB file (no OpenVDB magic number)", {name});
+  // io::Stream reads the header itself: hand it the magic again, then the rest of the stream.
+  std::string bytes(reinterpret_cast<const char*>(head), sizeof head);
+  bytes.append(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  std::istringstream whole(std::move(bytes), std::ios::binary);
+  // OpenVDB does not check the stream after each read: on a truncated file it goes on with garbage
+  // counts (48 s on a 200-byte file). Exceptions stop it at the first read past the end.
+  whole.exceptions(std::ios::failbit | std::ios::badbit);
+  openvdb::GridPtrVecPtr grids;
+  try {
+    openvdb::io::Stream stream(whole, /*delayLoad=*/false);
+    grids = stream.getGrids();
+  } catch (const openvdb::Exception& error) {
+    throw core::InputError(std::string("cannot read VDB: ") + error.what(), {name});
+  } catch (const std::ios_base::failure&) {
+    throw core::InputError("VDB file ends early", {name});
+  }
+  if (!grids) throw core::InputError("VDB file holds no grid", {name});
+  return volume_from(pick_grid(*grids, name), name);
+}
+
+core::Volume read_vdb(const std::string& path) {
+  if (path == "-") return read_vdb(std::cin, "stdin");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw core::InputError("cannot open file", {path});
+  return read_vdb(in, path);
+}
+
+void write_vdb(const core::Volume& volume, std::ostream& out, const VdbWriteOptions& options) {
+  core::ensure_openvdb();
+  const openvdb::GridBase::ConstPtr grid = core::VdbAccess::grid(volume);
+  const core::GridGeometry& g = volume.geometry();
+
+  openvdb::MetaMap meta;
+  for (const auto& [key, value] : volume.metadata())
+    if (!is_reserved_key(key) && key != "provenance") meta.insertMeta(key, openvdb::StringMetadata(value));
+  meta.insertMeta("name", openvdb::StringMetadata(volume.kind() == core::VolumeKind::image ? "image" : "labels"));
+  meta.insertMeta("creator", openvdb::StringMetadata("medmesh " + std::string(core::version)));
+  meta.insertMeta("medmesh_version", openvdb::StringMetadata(core::version));
+  if (!options.provenance.empty()) meta.insertMeta("provenance", openvdb::StringMetadata(options.provenance));
+  meta.insertMeta("dimensions", openvdb::Vec3IMetadata(openvdb::Vec3i(g.size[0], g.size[1], g.size[2])));
+  meta.insertMeta("spacing", openvdb::Vec3DMetadata(vec3(g.spacing)));
+  meta.insertMeta("origin", openvdb::Vec3DMetadata(vec3(g.origin)));
+  meta.insertMeta("direction", openvdb::StringMetadata(direction_text(g.direction)));
+
+  std::ostringstream buffer(std::ios::binary);
+  try {
+    openvdb::GridCPtrVec grids{grid->copyGridReplacingMetadata(meta)};
+    openvdb::io::Stream(buffer).write(grids);
+  } catch (const openvdb::Exception& error) {
+    throw core::OutputError(std::string("cannot encode VDB: ") + error.what());
+  }
+  std::string bytes = buffer.str();
+  make_uuid_deterministic(bytes);
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+}
+
+void write_vdb(const core::Volume& volume, const std::string& path, const VdbWriteOptions& options) {
+  core::io::AtomicOutput out(path, /*is_binary=*/true);
+  write_vdb(volume, out.stream(), options);
+  out.commit();
+}
+
+}  // namespace formats

@@ -1,0 +1,230 @@
+#include "libcore/volume/volume.h"
+
+#include <openvdb/openvdb.h>
+#include <openvdb/tools/Count.h>
+#include <openvdb/tools/Dense.h>
+
+#include <cmath>
+#include <mutex>
+
+#include "libcore/errors.h"
+#include "libcore/volume/vdb_access.h"
+
+namespace core {
+
+struct Volume::Impl {
+  VolumeKind kind = VolumeKind::image;
+  GridGeometry geometry;
+  std::map<std::string, std::string> metadata;
+  openvdb::FloatGrid::Ptr image;    // kind == image
+  openvdb::Int32Grid::Ptr labels;   // kind == labels
+
+  openvdb::GridBase::Ptr grid() const {
+    return kind == VolumeKind::image ? openvdb::GridBase::Ptr(image) : openvdb::GridBase::Ptr(labels);
+  }
+};
+
+void ensure_openvdb() {
+  static std::once_flag once;
+  std::call_once(once, [] { openvdb::initialize(); });
+}
+
+namespace {
+
+openvdb::CoordBBox extent_of(const GridGeometry& geometry) {
+  return openvdb::CoordBBox(openvdb::Coord(0, 0, 0),
+                            openvdb::Coord(geometry.size[0] - 1, geometry.size[1] - 1, geometry.size[2] - 1));
+}
+
+bool is_empty(const GridGeometry& geometry) {
+  return geometry.size[0] <= 0 || geometry.size[1] <= 0 || geometry.size[2] <= 0;
+}
+
+// DenseVolume stores i fastest, which is OpenVDB's LayoutXYZ. copyFromDense only reads, but
+// tools::Dense wants a mutable pointer, hence the const_cast.
+template <class GridT, class T>
+typename GridT::Ptr grid_from(const std::vector<T>& values, const GridGeometry& geometry) {
+  auto grid = GridT::create(T(0));
+  if (is_empty(geometry)) return grid;
+  openvdb::tools::Dense<T, openvdb::tools::LayoutXYZ> dense(extent_of(geometry), const_cast<T*>(values.data()));
+  // Tolerance 0: exactly the voxels equal to the background are left out.
+  openvdb::tools::copyFromDense(dense, *grid, T(0));
+  return grid;
+}
+
+template <class GridT, class T>
+void copy_to(const GridT& grid, const GridGeometry& geometry, std::vector<T>& values) {
+  values.assign(geometry.voxel_count(), T(0));
+  if (is_empty(geometry)) return;
+  openvdb::tools::Dense<T, openvdb::tools::LayoutXYZ> dense(extent_of(geometry), values.data());
+  openvdb::tools::copyToDense(grid, dense);
+}
+
+template <class GridT>
+ValueRange range_of(const GridT& grid, const GridGeometry& geometry) {
+  ValueRange range;
+  const openvdb::Index64 stored = grid.tree().activeVoxelCount();
+  if (stored == 0) return range;
+  const auto minmax = openvdb::tools::minMax(grid.tree());
+  range.min = static_cast<double>(minmax.min());
+  range.max = static_cast<double>(minmax.max());
+  if (stored < geometry.voxel_count()) {  // some voxels are background
+    range.min = std::min(range.min, 0.0);
+    range.max = std::max(range.max, 0.0);
+  }
+  return range;
+}
+
+}  // namespace
+
+openvdb::math::Transform::Ptr VdbAccess::transform_of(const GridGeometry& g) {
+  // OpenVDB multiplies row vectors: world = (i, j, k, 1) * M, so row a of M is axis a scaled by its
+  // spacing, and the last row is the origin.
+  openvdb::math::Mat4d m = openvdb::math::Mat4d::identity();
+  for (int axis = 0; axis < 3; ++axis)
+    for (int c = 0; c < 3; ++c) m(axis, c) = g.direction[static_cast<std::size_t>(c * 3 + axis)] * g.spacing[static_cast<std::size_t>(axis)];
+  for (int c = 0; c < 3; ++c) m(3, c) = g.origin[static_cast<std::size_t>(c)];
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c)
+      if (!std::isfinite(m(r, c))) throw InputError("volume geometry is not finite");
+  const double determinant = m.getMat3().det();
+  if (!(std::abs(determinant) > 1e-300)) throw InputError("volume geometry is singular (zero spacing or parallel axes)");
+  try {
+    return openvdb::math::Transform::createLinearTransform(m);
+  } catch (const openvdb::Exception& error) {
+    throw InputError(std::string("volume geometry is not an affine map: ") + error.what());
+  }
+}
+
+Volume::Volume() : impl_(std::make_unique<Impl>()) { impl_->image = openvdb::FloatGrid::create(0.0f); }
+Volume::Volume(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Volume::~Volume() = default;
+Volume::Volume(Volume&&) noexcept = default;
+Volume& Volume::operator=(Volume&&) noexcept = default;
+
+Volume::Volume(const Volume& other) : impl_(std::make_unique<Impl>()) {
+  impl_->kind = other.impl_->kind;
+  impl_->geometry = other.impl_->geometry;
+  impl_->metadata = other.impl_->metadata;
+  if (other.impl_->image) impl_->image = other.impl_->image->deepCopy();
+  if (other.impl_->labels) impl_->labels = other.impl_->labels->deepCopy();
+}
+
+Volume& Volume::operator=(const Volume& other) {
+  if (this != &other) *this = Volume(other);
+  return *this;
+}
+
+Volume Volume::from_dense(const DenseVolume& dense) {
+  ensure_openvdb();
+  const GridGeometry& g = dense.geometry;
+  if (g.size[0] < 0 || g.size[1] < 0 || g.size[2] < 0) throw InputError("volume has a negative size");
+  const std::size_t expected = g.voxel_count();
+  const std::size_t actual = dense.kind == VolumeKind::image ? dense.image.size() : dense.labels.size();
+  if (actual != expected)
+    throw InputError("volume holds " + std::to_string(actual) + " values, its size needs " + std::to_string(expected));
+
+  auto impl = std::make_unique<Impl>();
+  impl->kind = dense.kind;
+  impl->metadata = dense.metadata;
+  if (dense.kind == VolumeKind::image) {
+    impl->image = grid_from<openvdb::FloatGrid>(dense.image, g);
+  } else {
+    impl->labels = grid_from<openvdb::Int32Grid>(dense.labels, g);
+  }
+  Volume volume(std::move(impl));
+  volume.set_geometry(g);
+  return volume;
+}
+
+DenseVolume Volume::to_dense() const {
+  DenseVolume dense;
+  dense.geometry = impl_->geometry;
+  dense.kind = impl_->kind;
+  dense.metadata = impl_->metadata;
+  if (impl_->kind == VolumeKind::image) {
+    copy_to(*impl_->image, impl_->geometry, dense.image);
+  } else {
+    copy_to(*impl_->labels, impl_->geometry, dense.labels);
+  }
+  return dense;
+}
+
+VolumeKind Volume::kind() const { return impl_->kind; }
+const GridGeometry& Volume::geometry() const { return impl_->geometry; }
+
+void Volume::set_geometry(const GridGeometry& geometry) {
+  auto transform = VdbAccess::transform_of(geometry);
+  impl_->grid()->setTransform(transform);
+  impl_->geometry = geometry;
+}
+
+const std::map<std::string, std::string>& Volume::metadata() const { return impl_->metadata; }
+std::map<std::string, std::string>& Volume::metadata() { return impl_->metadata; }
+
+std::size_t Volume::stored_voxels() const {
+  return static_cast<std::size_t>(impl_->grid()->activeVoxelCount());
+}
+
+std::size_t Volume::memory_bytes() const { return static_cast<std::size_t>(impl_->grid()->memUsage()); }
+
+std::size_t Volume::dense_bytes() const { return impl_->geometry.voxel_count() * 4; }
+
+ValueRange Volume::value_range() const {
+  return impl_->kind == VolumeKind::image ? range_of(*impl_->image, impl_->geometry)
+                                          : range_of(*impl_->labels, impl_->geometry);
+}
+
+std::map<std::int32_t, std::size_t> Volume::label_counts() const {
+  std::map<std::int32_t, std::size_t> counts;
+  if (impl_->kind != VolumeKind::labels) return counts;
+  // Runs of equal values are common in label maps: accumulate them before touching the map.
+  std::int32_t current = 0;
+  std::size_t run = 0;
+  for (auto it = impl_->labels->tree().cbeginValueOn(); it; ++it) {
+    const std::int32_t value = *it;
+    const std::size_t n = it.isVoxelValue() ? 1 : static_cast<std::size_t>(it.getVoxelCount());
+    if (value != current) {
+      if (current != 0 && run > 0) counts[current] += run;
+      current = value;
+      run = 0;
+    }
+    run += n;
+  }
+  if (current != 0 && run > 0) counts[current] += run;
+  return counts;
+}
+
+double Volume::value(int i, int j, int k) const {
+  const GridGeometry& g = impl_->geometry;
+  if (i < 0 || j < 0 || k < 0 || i >= g.size[0] || j >= g.size[1] || k >= g.size[2]) return 0;
+  const openvdb::Coord ijk(i, j, k);
+  if (impl_->kind == VolumeKind::image) return static_cast<double>(impl_->image->getConstAccessor().getValue(ijk));
+  return static_cast<double>(impl_->labels->getConstAccessor().getValue(ijk));
+}
+
+openvdb::GridBase::Ptr VdbAccess::grid(Volume& volume) { return volume.impl_->grid(); }
+openvdb::GridBase::ConstPtr VdbAccess::grid(const Volume& volume) { return volume.impl_->grid(); }
+openvdb::FloatGrid::Ptr VdbAccess::image_grid(Volume& volume) { return volume.impl_->image; }
+openvdb::Int32Grid::Ptr VdbAccess::label_grid(Volume& volume) { return volume.impl_->labels; }
+
+Volume VdbAccess::make(openvdb::GridBase::Ptr grid, const GridGeometry& geometry,
+                       std::map<std::string, std::string> metadata) {
+  ensure_openvdb();
+  auto impl = std::make_unique<Volume::Impl>();
+  if (auto image = openvdb::GridBase::grid<openvdb::FloatGrid>(grid)) {
+    impl->kind = VolumeKind::image;
+    impl->image = image;
+  } else if (auto labels = openvdb::GridBase::grid<openvdb::Int32Grid>(grid)) {
+    impl->kind = VolumeKind::labels;
+    impl->labels = labels;
+  } else {
+    throw InputError("grid type " + (grid ? grid->type() : std::string("null")) + " is neither float nor int32");
+  }
+  impl->metadata = std::move(metadata);
+  Volume volume(std::move(impl));
+  volume.set_geometry(geometry);
+  return volume;
+}
+
+}  // namespace core

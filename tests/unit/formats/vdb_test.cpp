@@ -1,0 +1,157 @@
+// .vdb: write then read, exact values, geometry and metadata; deterministic bytes; bad files.
+#include "formats/vdb.h"
+
+#include <gtest/gtest.h>
+
+#include <openvdb/io/Stream.h>
+
+#include <sstream>
+
+#include "libcore/errors.h"
+#include "libcore/volume/vdb_access.h"
+#include "tests/support/test_support.h"
+
+namespace {
+
+core::DenseVolume sample(core::VolumeKind kind) {
+  core::DenseVolume v;
+  v.geometry.size = {23, 14, 9};
+  v.geometry.spacing = {0.488281, 0.488281, 1.25};
+  v.geometry.origin = {-124.75, -98.5, 42.125};
+  const double c = std::cos(0.3), s = std::sin(0.3);
+  v.geometry.direction = {c, 0, s, 0, 1, 0, -s, 0, c};  // tilted about y (an oblique acquisition)
+  v.kind = kind;
+  const std::size_t n = v.geometry.voxel_count();
+  if (kind == core::VolumeKind::labels) {
+    v.labels.resize(n);
+    for (std::size_t i = 0; i < n; ++i) v.labels[i] = i % 7 == 0 ? static_cast<std::int32_t>(i % 5) : 0;
+  } else {
+    v.image.resize(n);
+    for (std::size_t i = 0; i < n; ++i) v.image[i] = i % 4 == 0 ? 0.0f : -1024.0f + 0.5f * static_cast<float>(i);
+  }
+  v.metadata["modality"] = "CT";
+  v.metadata["source_format"] = "DICOM";
+  v.metadata["segment.3"] = "liver";
+  return v;
+}
+
+std::string to_bytes(const core::Volume& volume, const std::string& provenance = "medmesh 0.1.0: test") {
+  std::ostringstream out(std::ios::binary);
+  formats::write_vdb(volume, out, {provenance});
+  return out.str();
+}
+
+core::Volume from_bytes(const std::string& bytes) {
+  std::istringstream in(bytes, std::ios::binary);
+  return formats::read_vdb(in, "test.vdb");
+}
+
+void expect_same_geometry(const core::GridGeometry& a, const core::GridGeometry& b) {
+  EXPECT_EQ(a.size, b.size);
+  EXPECT_EQ(a.spacing, b.spacing);  // exact: kept in the metadata
+  EXPECT_EQ(a.origin, b.origin);
+  EXPECT_EQ(a.direction, b.direction);
+}
+
+TEST(Vdb, LabelsRoundTrip) {
+  const core::DenseVolume dense = sample(core::VolumeKind::labels);
+  test::TempDir dir;
+  formats::write_vdb(core::Volume::from_dense(dense), dir.file("l.vdb"), {"medmesh 0.1.0: dcm2vol x -o l.vdb"});
+  EXPECT_TRUE(formats::is_vdb_file(dir.file("l.vdb")));
+  const core::Volume back = formats::read_vdb(dir.file("l.vdb"));
+  EXPECT_EQ(back.kind(), core::VolumeKind::labels);
+  EXPECT_EQ(back.to_dense().labels, dense.labels);
+  expect_same_geometry(back.geometry(), dense.geometry);
+  EXPECT_EQ(back.metadata().at("modality"), "CT");
+  EXPECT_EQ(back.metadata().at("segment.3"), "liver");
+  EXPECT_EQ(back.metadata().at("provenance"), "medmesh 0.1.0: dcm2vol x -o l.vdb");
+  EXPECT_EQ(test::list_folder(dir.path()), std::vector<std::string>{"l.vdb"});  // no temporary left
+}
+
+TEST(Vdb, ImageRoundTripAndTransform) {
+  const core::DenseVolume dense = sample(core::VolumeKind::image);
+  core::Volume back = from_bytes(to_bytes(core::Volume::from_dense(dense)));
+  EXPECT_EQ(back.kind(), core::VolumeKind::image);
+  EXPECT_EQ(back.to_dense().image, dense.image);
+  expect_same_geometry(back.geometry(), dense.geometry);
+  // The grid transform itself maps index to world mm: what other VDB programs see.
+  const auto grid = core::VdbAccess::grid(back);
+  EXPECT_EQ(grid->getName(), "image");
+  for (const auto& ijk : {openvdb::Vec3d(0, 0, 0), openvdb::Vec3d(22, 13, 8), openvdb::Vec3d(3, 11, 5)}) {
+    const openvdb::Vec3d world = grid->indexToWorld(ijk);
+    const core::Vec3 expected = dense.geometry.to_world(ijk[0], ijk[1], ijk[2]);
+    EXPECT_NEAR(world[0], expected.x, 1e-9);
+    EXPECT_NEAR(world[1], expected.y, 1e-9);
+    EXPECT_NEAR(world[2], expected.z, 1e-9);
+  }
+}
+
+TEST(Vdb, GeometryFromTheTransformAlone) {
+  // A VDB written by another program: no medmesh metadata, the geometry comes from the transform.
+  core::ensure_openvdb();
+  auto grid = openvdb::FloatGrid::create(0.0f);
+  grid->tree().setValue(openvdb::Coord(4, 5, 6), 2.5f);
+  openvdb::math::Mat4d m = openvdb::math::Mat4d::identity();
+  m(0, 0) = 0; m(0, 1) = 2;   // axis i along +y, 2 mm
+  m(1, 0) = -3; m(1, 1) = 0;  // axis j along -x, 3 mm
+  m(2, 2) = 0.5;
+  m(3, 0) = 10; m(3, 1) = 20; m(3, 2) = 30;
+  grid->setTransform(openvdb::math::Transform::createLinearTransform(m));
+  std::ostringstream out(std::ios::binary);
+  openvdb::io::Stream(out).write(openvdb::GridCPtrVec{grid});
+  const core::Volume v = from_bytes(out.str());
+  EXPECT_EQ(v.geometry().size, (std::array<int, 3>{5, 6, 7}));
+  EXPECT_EQ(v.geometry().spacing, (std::array<double, 3>{2, 3, 0.5}));
+  EXPECT_EQ(v.geometry().origin, (std::array<double, 3>{10, 20, 30}));
+  EXPECT_EQ(v.geometry().direction, (std::array<double, 9>{0, -1, 0, 1, 0, 0, 0, 0, 1}));
+  EXPECT_EQ(v.value(4, 5, 6), 2.5);
+}
+
+TEST(Vdb, SameVolumeSameBytes) {
+  const core::Volume v = core::Volume::from_dense(sample(core::VolumeKind::labels));
+  const std::string a = to_bytes(v), b = to_bytes(v);
+  EXPECT_EQ(a, b);
+  // The UUID is derived from the content: another content, another UUID.
+  const std::string c = to_bytes(v, "medmesh 0.1.0: other command");
+  EXPECT_NE(a.substr(21, 36), c.substr(21, 36));
+  EXPECT_EQ(a[21 + 14], '8');  // version 8 (custom) UUID
+}
+
+TEST(Vdb, RejectsWhatIsNotAMedmeshVolume) {
+  EXPECT_THROW(from_bytes("not a vdb at all"), core::InputError);
+  EXPECT_THROW(from_bytes(""), core::InputError);
+  const std::string whole = to_bytes(core::Volume::from_dense(sample(core::VolumeKind::image)));
+  // Cut anywhere: an error naming the file, at once (OpenVDB alone loops on garbage counts).
+  for (std::size_t cut : {std::size_t(12), std::size_t(57), std::size_t(100), whole.size() / 2, whole.size() - 1}) {
+    try {
+      from_bytes(whole.substr(0, cut));
+      ADD_FAILURE() << "a file cut at " << cut << " bytes was read";
+    } catch (const core::InputError& error) {
+      EXPECT_EQ(error.where().path, "test.vdb");
+    }
+  }
+  // A double grid is a valid VDB but not a medmesh volume.
+  core::ensure_openvdb();
+  auto grid = openvdb::DoubleGrid::create(0.0);
+  grid->tree().setValue(openvdb::Coord(1, 1, 1), 1.0);
+  std::ostringstream out(std::ios::binary);
+  openvdb::io::Stream(out).write(openvdb::GridCPtrVec{grid});
+  try {
+    from_bytes(out.str());
+    ADD_FAILURE() << "a double grid was read";
+  } catch (const core::InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("unexpected grid type"), std::string::npos) << error.what();
+  }
+  // No grid at all.
+  std::ostringstream empty(std::ios::binary);
+  openvdb::io::Stream(empty).write(openvdb::GridCPtrVec{});
+  EXPECT_THROW(from_bytes(empty.str()), core::InputError);
+  EXPECT_THROW(formats::read_vdb("/no/such/file.vdb"), core::InputError);
+}
+
+TEST(Vdb, UnwritableTargetIsAnOutputError) {
+  EXPECT_THROW(formats::write_vdb(core::Volume::from_dense(sample(core::VolumeKind::labels)), "/no/such/dir/x.vdb", {}),
+               core::OutputError);
+}
+
+}  // namespace

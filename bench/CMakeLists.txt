@@ -5,6 +5,19 @@ add_executable(dicom_read_bench dicom_read_bench.cpp)
 target_link_libraries(dicom_read_bench PRIVATE medmesh::core medmesh::formats)
 medmesh_warnings(dicom_read_bench)
 
+# bench/surfcheck: CGAL's PMP::self_intersections beside ours, on the same surface (plain executable).
+if(NOT TARGET CGAL::CGAL)
+  find_package(CGAL CONFIG REQUIRED)
+endif()
+add_executable(surfcheck_bench surfcheck_bench.cpp)
+target_link_libraries(surfcheck_bench PRIVATE medmesh::core medmesh::formats CGAL::CGAL)
+medmesh_warnings(surfcheck_bench)
+
+# bench/vol2surf times marching cubes on a volume in memory, beside VTK's filters (plain executable).
+add_executable(vol2surf_bench vol2surf_bench.cpp)
+target_link_libraries(vol2surf_bench PRIVATE medmesh::core medmesh::formats)
+medmesh_warnings(vol2surf_bench)
+
 find_package(benchmark QUIET)
 if(NOT benchmark_FOUND)
   message(STATUS "Google Benchmark not found: no benchmarks")

@@ -1,7 +1,10 @@
 #!/usr/bin/python3
 """Analytic test shapes as TetGen .poly files (closed, outward-oriented triangle surfaces).
 
-usage: shapes.py cube|sphere|torus|two-spheres OUT.poly [--size MM] [--level N]
+usage: shapes.py SHAPE OUT.poly|OUT.ply [--size MM] [--level N]
+
+OUT.ply writes an ASCII PLY surface (what the tetgen program reads) instead of a .poly; region seeds
+are then left out.
 
 The shapes have known volumes, so meshes made of them can be checked:
   cube        side SIZE (default 10), volume SIZE^3
@@ -10,6 +13,11 @@ The shapes have known volumes, so meshes made of them can be checked:
   torus       major radius SIZE/2, minor SIZE/6, (16 * 2^LEVEL) x (8 * 2^LEVEL) quads split in two
   two-spheres a sphere of radius SIZE/2 inside one of radius SIZE, each with a region seed; the
               volume printed is the outer sphere's (the mesh fills it), then the inner one's
+  hollow-sphere  the same two spheres, the inner one facing inward: a cavity (no seeds); the volume
+              printed is the outer sphere's minus the inner one's
+Bad surfaces, for error tests (volume printed as 0):
+  crossed-cubes  two cubes of side SIZE overlapping by half in one surface: self-intersecting
+  open-cube   the cube without its top face (two triangles): not closed
 Only the standard library is used, so this runs on any python3.
 """
 import math
@@ -95,8 +103,24 @@ def write_poly(path, points, faces, regions=()):
             out.write("%d %.17g %.17g %.17g %d -1\n" % (i + 1, seed[0], seed[1], seed[2], attribute))
 
 
+def write_ply(path, points, faces):
+    with open(path, "w") as out:
+        out.write("ply\nformat ascii 1.0\ncomment medmesh scripts/shapes.py\nelement vertex %d\n"
+                  "property double x\nproperty double y\nproperty double z\nelement face %d\n"
+                  "property list uchar int vertex_indices\nend_header\n" % (len(points), len(faces)))
+        for p in points:
+            out.write("%.17g %.17g %.17g\n" % p)
+        for f in faces:
+            out.write("3 %d %d %d\n" % tuple(f))
+
+
+def shifted(faces, offset):
+    return [(a + offset, b + offset, c + offset) for a, b, c in faces]
+
+
 def main(argv):
-    if len(argv) < 3 or argv[1] not in ("cube", "sphere", "torus", "two-spheres"):
+    shapes = ("cube", "sphere", "torus", "two-spheres", "hollow-sphere", "crossed-cubes", "open-cube")
+    if len(argv) < 3 or argv[1] not in shapes:
         sys.stderr.write(__doc__)
         return 1
     size, level = 10.0, 3
@@ -117,15 +141,31 @@ def main(argv):
         points, faces = icosphere(level, size / 2)
     elif argv[1] == "torus":
         points, faces = torus(level, size / 2, size / 6)
-    else:
+    elif argv[1] in ("two-spheres", "hollow-sphere"):
         inner_p, inner_f = icosphere(level, size / 2)
         outer_p, outer_f = icosphere(level, size)
         points = outer_p + inner_p
-        faces = outer_f + [(a + len(outer_p), b + len(outer_p), c + len(outer_p)) for a, b, c in inner_f]
-        regions = (((0.0, 0.0, 0.0), 2), ((0.75 * size, 0.0, 0.0), 1))
-    write_poly(argv[2], points, faces, regions)
+        if argv[1] == "hollow-sphere":
+            inner_f = [(a, c, b) for a, b, c in inner_f]
+        faces = outer_f + shifted(inner_f, len(outer_p))
+        if argv[1] == "two-spheres":
+            regions = (((0.0, 0.0, 0.0), 2), ((0.75 * size, 0.0, 0.0), 1))
+    elif argv[1] == "crossed-cubes":
+        points, faces = cube(size)
+        other_p, other_f = cube(size)
+        points = points + [(x + size / 2, y + size / 2, z + size / 2) for x, y, z in other_p]
+        faces = faces + shifted(other_f, 8)
+    else:
+        points, faces = cube(size)
+        faces = [f for f in faces if not all(points[i][2] == size for i in f)]
+    if argv[2].endswith(".ply"):
+        write_ply(argv[2], points, faces)
+    else:
+        write_poly(argv[2], points, faces, regions)
     if argv[1] == "two-spheres":
         print("%.17g %.17g" % (volume(outer_p, outer_f), volume(inner_p, inner_f)))
+    elif argv[1] in ("crossed-cubes", "open-cube"):
+        print("0")
     else:
         print("%.17g" % volume(points, faces))
     return 0

@@ -47,3 +47,10 @@ foreach(test volume_test vdb_test)
     target_link_libraries(${test} PRIVATE OpenVDB::openvdb)
   endif()
 endforeach()
+
+# surface/decimate_test checks decimated surfaces for self-intersections with CGAL's
+# Polygon_mesh_processing directly, as a reference independent of libcore.
+if(TARGET decimate_test)
+  find_package(CGAL CONFIG REQUIRED)
+  target_link_libraries(decimate_test PRIVATE CGAL::CGAL)
+endif()

@@ -4,6 +4,7 @@
 #include <map>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "libcore/cli/progress.h"
@@ -36,6 +37,10 @@ class Args {
   std::vector<std::string> list(const std::string& name) const { return get<std::vector<std::string>>(name); }
   //! Whether the user set the option on the command line.
   bool given(const std::string& name) const;
+  //! The tool's own options as the user gave them, in command-line order: one (name, value) pair per
+  //! value, repeats included (a flag gives "true"), for tools whose options are steps applied in the
+  //! order given (volseg). The common options (-o, -q, --json, --threads...) and positionals are left out.
+  const std::vector<std::pair<std::string, std::string>>& ordered_options() const { return ordered_; }
 
   const std::string& tool() const { return tool_; }
   //! "medmesh X.Y.Z: TOOL ARGS..." for writers to embed.
@@ -59,6 +64,7 @@ class Args {
   std::vector<std::string> positional_order_;
   std::vector<std::string> all_inputs_;
   std::vector<std::string> given_;
+  std::vector<std::pair<std::string, std::string>> ordered_;
   std::string output_;
   bool is_json_ = false, is_quiet_ = false, is_verbose_ = false, wants_progress_ = false;
   int threads_ = 0;

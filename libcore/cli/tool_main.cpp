@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <map>
 #include <new>
 
 #include "libcore/errors.h"
@@ -103,6 +104,16 @@ class Parser {
     app_.parse(argc, argv);
     for (const auto& option : args_.options_)
       if (app_.count("--" + option.name) > 0) args_.given_.push_back(option.name);
+    // parse_order() lists an option once per value it received, in command-line order; the n-th
+    // listing of an option is its n-th result.
+    std::map<const CLI::Option*, std::size_t> seen;
+    for (const CLI::Option* cli : app_.parse_order()) {
+      const auto name = names_.find(cli);
+      if (name == names_.end()) continue;
+      const std::size_t n = seen[cli]++;
+      const auto& results = cli->results();
+      args_.ordered_.emplace_back(name->second, n < results.size() ? results[n] : std::string());
+    }
     for (const auto& name : args_.positional_order_)
       for (const auto& value : args_.positionals_[name]) args_.all_inputs_.push_back(value);
     if (args_.is_quiet_ && args_.is_verbose_) throw UsageError("-q and -v exclude each other");
@@ -135,11 +146,13 @@ class Parser {
     }
     if (option.check.kind != Validator::Kind::none) cli->check(to_cli(option.check));
     if (option.is_required) cli->required();
+    names_[cli] = option.name;
   }
 
   const Spec& spec_;
   Args& args_;
   CLI::App app_;
+  std::map<const CLI::Option*, std::string> names_;  // the tool's declared options
 };
 
 std::string provenance_of(int argc, char** argv) {

@@ -1,0 +1,295 @@
+// The CGAL part of the surface repair: Polygon_mesh_processing on a Surface_mesh. Kept in one
+// translation unit so the heavy headers compile once.
+#include "libcore/surface/surface_repair_cgal.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/border.h>
+#include <CGAL/Polygon_mesh_processing/connected_components.h>
+#include <CGAL/Polygon_mesh_processing/manifoldness.h>
+#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/orientation.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polygon_mesh_processing/repair_degeneracies.h>
+#include <CGAL/Polygon_mesh_processing/repair_self_intersections.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/Polygon_mesh_processing/shape_predicates.h>
+#include <CGAL/Polygon_mesh_processing/stitch_borders.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/Euler_operations.h>
+
+#include <array>
+#include <cstdint>
+#include <iterator>
+#include <set>
+#include <string>
+
+#include "libcore/errors.h"
+#include "libcore/surface/self_intersections.h"
+
+namespace core {
+namespace {
+
+namespace PMP = CGAL::Polygon_mesh_processing;
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point = Kernel::Point_3;
+using Mesh = CGAL::Surface_mesh<Point>;
+using Face = Mesh::Face_index;
+using Halfedge = Mesh::Halfedge_index;
+using Vertex = Mesh::Vertex_index;
+
+// Counts what orient_polygon_soup does: reversed polygons (tracked per polygon) and duplicated points.
+struct OrientVisitor : PMP::Default_orientation_visitor {
+  std::vector<char>* reversed = nullptr;
+  std::size_t* duplicated = nullptr;
+  void polygon_orientation_reversed(std::size_t p) { (*reversed)[p] ^= 1; }
+  void duplicated_vertex(std::size_t, std::size_t) { ++*duplicated; }
+};
+
+Vec3 vec_of(const Point& p) { return {p.x(), p.y(), p.z()}; }
+
+std::array<Vertex, 3> face_vertices(const Mesh& mesh, Face f) {
+  std::array<Vertex, 3> v;
+  std::size_t i = 0;
+  for (Vertex w : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) {
+    if (i < 3) v[i] = w;
+    ++i;
+  }
+  return v;
+}
+
+// check_surface's rule for a pair PMP found: coincident copies of a vertex (split non-manifold
+// vertices) count as shared, so touching tips are not an intersection. True = not an intersection.
+struct NotAnIntersection {
+  const Mesh* mesh;
+  bool operator()(const std::pair<Face, Face>& pair) const {
+    const auto va = face_vertices(*mesh, pair.first), vb = face_vertices(*mesh, pair.second);
+    std::array<Vec3, 3> a, b;
+    std::array<int, 3> ia, ib;
+    for (std::size_t i = 0; i < 3; ++i) {
+      a[i] = vec_of(mesh->point(va[i]));
+      b[i] = vec_of(mesh->point(vb[i]));
+      ia[i] = static_cast<int>(static_cast<std::size_t>(va[i]));
+      ib[i] = static_cast<int>(static_cast<std::size_t>(vb[i]));
+    }
+    for (std::size_t j = 0; j < 3; ++j)
+      for (std::size_t i = 0; i < 3; ++i)
+        if (b[j] == a[i]) ib[j] = ia[i];
+    if (pair.first == pair.second) return false;  // PMP's mark of a degenerate face: keep it
+    return !triangles_intersect(a, ia, b, ib);
+  }
+};
+
+std::vector<std::pair<Face, Face>> intersecting_pairs(const Mesh& mesh) {
+  std::vector<std::pair<Face, Face>> pairs;
+  PMP::self_intersections(faces(mesh), mesh, CGAL::filter_output_iterator(std::back_inserter(pairs), NotAnIntersection{&mesh}));
+  return pairs;
+}
+
+std::size_t count_intersections(const Mesh& mesh) { return intersecting_pairs(mesh).size(); }
+
+// What PMP's experimental removal leaves: the faces of each remaining pair and `round` rings of
+// faces around them are removed, and each hole this opens is refilled by PMP::triangulate_hole;
+// the rings grow each round until no intersection is left or `rounds` are spent. Only holes made
+// here are filled, so the hole-size limit of step 7 still holds for the others. A round that would
+// remove more than `budget` of the faces is not done: that is no longer a local repair (two
+// interpenetrating shells would be deleted whole), and the intersections are left to be reported.
+void remove_and_refill(Mesh& mesh, int rounds, double budget, RepairReport& report) {
+  const double limit = budget * static_cast<double>(mesh.number_of_faces());
+  for (int round = 0; round < rounds; ++round) {
+    const auto pairs = intersecting_pairs(mesh);
+    if (pairs.empty()) return;
+    std::set<Face> doomed;
+    for (const auto& [a, b] : pairs) {
+      doomed.insert(a);
+      doomed.insert(b);
+    }
+    for (int ring = 0; ring < round + 1; ++ring) {
+      std::set<Face> grown = doomed;
+      for (Face f : doomed)
+        for (Vertex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
+          for (Face g : CGAL::faces_around_target(mesh.halfedge(v), mesh))
+            if (g != Mesh::null_face()) grown.insert(g);
+      doomed = std::move(grown);
+    }
+    if (static_cast<double>(doomed.size()) > limit) return;
+    std::vector<Halfedge> sides;
+    for (Face f : doomed)
+      for (Halfedge h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh)) sides.push_back(h);
+    for (Face f : doomed) CGAL::Euler::remove_face(mesh.halfedge(f), mesh);
+    // (Halfedges of removed elements stay addressable until collect_garbage(), so `sides` is safe.)
+    report.refill_removed_faces += doomed.size();
+    std::set<Halfedge> visited;
+    for (Halfedge h : sides) {
+      if (mesh.is_removed(h) || !mesh.is_border(h) || visited.count(h)) continue;
+      for (Halfedge g : CGAL::halfedges_around_face(h, mesh)) visited.insert(g);
+      std::vector<Face> patch;
+      PMP::triangulate_hole(mesh, h, std::back_inserter(patch));
+      report.refill_added_faces += patch.size();
+    }
+  }
+}
+
+}  // namespace
+
+void repair_with_cgal(SurfaceMesh& input, std::vector<int>& source, std::vector<char>& is_reversed,
+                      const RepairParams& params, RepairReport& report) {
+  // Step 4: a consistent orientation of the soup, splitting what cannot be manifold.
+  // Only the points faces use, in their order: polygon_soup_to_polygon_mesh drops the others, which
+  // would shift the vertex numbering the face-order check below relies on.
+  std::vector<std::size_t> point_of(input.points.size(), SIZE_MAX);
+  for (const auto& t : input.triangles)
+    for (int v : t) point_of[static_cast<std::size_t>(v)] = 0;
+  std::vector<Point> points;
+  for (std::size_t v = 0; v < input.points.size(); ++v)
+    if (point_of[v] != SIZE_MAX) {
+      point_of[v] = points.size();
+      points.emplace_back(input.points[v].x, input.points[v].y, input.points[v].z);
+    }
+  std::vector<std::vector<std::size_t>> polygons;
+  polygons.reserve(input.triangles.size());
+  for (const auto& t : input.triangles)
+    polygons.push_back({point_of[static_cast<std::size_t>(t[0])], point_of[static_cast<std::size_t>(t[1])],
+                        point_of[static_cast<std::size_t>(t[2])]});
+  std::vector<char> reversed(polygons.size(), 0);
+  std::size_t duplicated = 0;
+  OrientVisitor visitor;
+  visitor.reversed = &reversed;
+  visitor.duplicated = &duplicated;
+  PMP::orient_polygon_soup(points, polygons, CGAL::parameters::visitor(visitor));
+  if (!PMP::is_polygon_soup_a_polygon_mesh(polygons))
+    throw ProcessingError("the oriented surface is not a valid halfedge mesh");
+  Mesh mesh;
+  // Fresh indices for new elements, so their properties start at the defaults below.
+  mesh.set_recycle_garbage(false);
+  PMP::polygon_soup_to_polygon_mesh(points, polygons, mesh);
+  if (mesh.number_of_faces() != polygons.size())
+    throw ProcessingError("the oriented surface lost faces when made into a halfedge mesh");
+  auto face_source = mesh.add_property_map<Face, int>("f:source", -1).first;
+  auto face_flipped = mesh.add_property_map<Face, char>("f:flipped", 0).first;
+  {
+    // polygon_soup_to_polygon_mesh adds faces in polygon order; checked, since the sources rely on it.
+    std::size_t i = 0;
+    for (Face f : mesh.faces()) {
+      const auto v = face_vertices(mesh, f);
+      bool is_same = false;
+      for (std::size_t r = 0; r < 3 && !is_same; ++r)
+        is_same = static_cast<std::size_t>(v[r]) == polygons[i][0] && static_cast<std::size_t>(v[(r + 1) % 3]) == polygons[i][1] &&
+                  static_cast<std::size_t>(v[(r + 2) % 3]) == polygons[i][2];
+      if (!is_same) throw ProcessingError("the halfedge mesh does not keep the order of the faces");
+      face_source[f] = source[i];
+      face_flipped[f] = reversed[i];
+      ++i;
+    }
+  }
+  report.non_manifold_vertices = duplicated + PMP::duplicate_non_manifold_vertices(mesh);
+
+  // Step 5.
+  report.stitched_edges = PMP::stitch_borders(mesh);
+
+  // Step 6.
+  for (Face f : mesh.faces()) report.degenerate_faces += PMP::is_degenerate_triangle_face(f, mesh) ? 1 : 0;
+  if (report.degenerate_faces > 0) PMP::remove_degenerate_faces(mesh);
+  // PMP functions index faces and vertices by their raw index: removed elements must go first.
+  mesh.collect_garbage();
+
+  // Step 7: small holes, in the order of their border halfedges.
+  std::vector<Halfedge> cycles;
+  PMP::extract_boundary_cycles(mesh, std::back_inserter(cycles));
+  for (Halfedge h : cycles) {
+    std::size_t edges = 0;
+    for (Halfedge g : CGAL::halfedges_around_face(h, mesh)) {
+      (void)g;
+      ++edges;
+    }
+    if (params.max_hole_edges <= 0 || edges > static_cast<std::size_t>(params.max_hole_edges)) {
+      ++report.holes_left;
+      continue;
+    }
+    std::vector<Face> patch;
+    std::vector<Vertex> added;
+    PMP::triangulate_and_refine_hole(mesh, h, std::back_inserter(patch), std::back_inserter(added));
+    if (patch.empty()) {
+      ++report.holes_left;
+    } else {
+      ++report.holes_filled;
+      report.hole_faces += patch.size();
+    }
+  }
+
+  // Step 8, by check_surface's rule.
+  report.self_intersections_before = count_intersections(mesh);
+  if (params.remove_self_intersections && report.self_intersections_before > 0) {
+    // PMP's experimental removal can delete most of a shell that another one passes through; its
+    // result is kept only if it removed at most `budget` of the faces, else the mesh is restored.
+    constexpr double budget = 0.05;
+    auto is_old = mesh.add_property_map<Face, char>("f:old", 0).first;
+    for (Face f : mesh.faces()) is_old[f] = 1;
+    const std::size_t faces_before = mesh.number_of_faces();
+    Mesh saved = mesh;
+    PMP::experimental::remove_self_intersections(mesh, CGAL::parameters::filter(NotAnIntersection{&mesh}));
+    mesh.collect_garbage();
+    std::size_t old_left = 0;
+    for (Face f : mesh.faces()) old_left += is_old[f] ? 1 : 0;
+    if (static_cast<double>(faces_before - old_left) > budget * static_cast<double>(faces_before)) {
+      mesh = std::move(saved);
+      report.self_intersection_removal_undone = true;
+    } else {
+      report.pmp_removed_faces = faces_before - old_left;
+      report.pmp_added_faces = mesh.number_of_faces() - old_left;
+    }
+    auto old_map = mesh.property_map<Face, char>("f:old").first;
+    mesh.remove_property_map(old_map);
+    if (count_intersections(mesh) > 0) remove_and_refill(mesh, 4, budget, report);
+    mesh.collect_garbage();
+    report.self_intersections_removed = count_intersections(mesh) == 0;
+  }
+  // The mesh may have been replaced: the property handles are fetched again.
+  face_source = mesh.property_map<Face, int>("f:source").first;
+  face_flipped = mesh.property_map<Face, char>("f:flipped").first;
+
+  // Step 9: outward, when closed (PMP's precondition); faces turned are compared by their corners.
+  // (PMP reads its first component unchecked: an empty mesh would crash it.)
+  if (mesh.number_of_faces() > 0 && CGAL::is_closed(mesh) && CGAL::is_triangle_mesh(mesh)) {
+    std::vector<Face> order(mesh.faces().begin(), mesh.faces().end());
+    std::vector<std::array<Vertex, 3>> before;
+    before.reserve(order.size());
+    for (Face f : order) before.push_back(face_vertices(mesh, f));
+    PMP::orient_to_bound_a_volume(mesh);
+    auto component = mesh.add_property_map<Face, std::size_t>("f:component", 0).first;
+    const std::size_t n_components = PMP::connected_components(mesh, component);
+    std::vector<char> is_turned(n_components, 0);
+    for (std::size_t k = 0; k < order.size(); ++k) {
+      const auto after = face_vertices(mesh, order[k]);
+      const auto& b = before[k];
+      const bool is_same = (after[0] == b[0] && after[1] == b[1]) || (after[0] == b[1] && after[1] == b[2]) ||
+                           (after[0] == b[2] && after[1] == b[0]);
+      if (is_same) continue;
+      face_flipped[order[k]] ^= 1;
+      is_turned[component[order[k]]] = 1;  // whole shells turn at once
+    }
+    for (char t : is_turned) report.reoriented_shells += t ? 1 : 0;
+    mesh.remove_property_map(component);
+  }
+
+  // Back to a SurfaceMesh, in index order (removed elements skipped).
+  SurfaceMesh out;
+  std::vector<int> index(mesh.number_of_vertices() + mesh.number_of_removed_vertices(), -1);
+  for (Vertex v : mesh.vertices()) {
+    index[static_cast<std::size_t>(v)] = static_cast<int>(out.points.size());
+    out.points.push_back(vec_of(mesh.point(v)));
+  }
+  source.clear();
+  is_reversed.clear();
+  for (Face f : mesh.faces()) {
+    const auto v = face_vertices(mesh, f);
+    out.triangles.push_back({index[static_cast<std::size_t>(v[0])], index[static_cast<std::size_t>(v[1])],
+                             index[static_cast<std::size_t>(v[2])]});
+    source.push_back(face_source[f]);
+    is_reversed.push_back(face_flipped[f]);
+  }
+  input.points = std::move(out.points);
+  input.triangles = std::move(out.triangles);
+}
+
+}  // namespace core

@@ -1,0 +1,169 @@
+// surfsmooth: smooth a triangle surface (the thesis' vtkSmoothPolyDataFilter step, and the
+// non-shrinking Taubin, HC and windowed-sinc smoothers).
+
+#include <chrono>
+#include <ctime>
+#include <string>
+#include <vector>
+
+#include "formats/mesh_io.h"
+#include "libcore/cli/tool_main.h"
+#include "libcore/errors.h"
+#include "libcore/surface/smooth.h"
+
+namespace {
+
+core::cli::Spec spec() {
+  return core::cli::Spec("surfsmooth", "smooth a triangle surface")
+      .input("input", "surface to smooth (.ply, '-' = stdin)")
+      .output("smoothed surface (.ply or .vtk, '-' = PLY on stdout)")
+      .option("method", "laplace",
+              "laplace (vtkSmoothPolyDataFilter), taubin (lambda/mu), hc (Vollmer's HC-Laplacian) or sinc "
+              "(vtkWindowedSincPolyDataFilter)",
+              core::cli::one_of({"laplace", "taubin", "hc", "sinc"}))
+      .option("iterations", 10, "smoothing steps (sinc: the filter's degree; its default is 20)", core::cli::at_least(1))
+      .option("lambda", 0.01, "laplace: relaxation factor per step; taubin: its positive factor (default 0.33, Taubin 1995)",
+              core::cli::in_range(0.0, 1.0))
+      .option("mu", 0.0, "taubin: negative factor, below -lambda (0 = from --pass-band)")
+      .option("pass-band", 0.1, "taubin: k_pb = 1/lambda + 1/mu, in (0, 1/lambda); sinc: pass band, in (0, 2)",
+              core::cli::at_least(0.0))
+      .option("window", "hamming",
+              "sinc: window of the filter; hamming is VTK 9.1's (shrinks by about 0.5% in volume), nuttall VTK "
+              "9.2's default (keeps the size)",
+              core::cli::one_of({"hamming", "nuttall", "blackman", "hanning"}))
+      .option("alpha", 0.1, "hc: weight of the original positions", core::cli::in_range(0.0, 1.0))
+      .option("beta", 0.5, "hc: weight of a vertex's own correction", core::cli::in_range(0.0, 1.0))
+      .option("convergence", 0.0,
+              "laplace: stop when no vertex's offset to its neighbours' mean exceeds this fraction of the "
+              "bounding-box diagonal (0 = run every iteration)",
+              core::cli::at_least(0.0))
+      .option("feature-angle", 60.0, "degrees between face normals that make an edge a feature edge",
+              core::cli::in_range(0.0, 180.0))
+      .option("edge-angle", 15.0, "degrees a feature or boundary line may turn at a vertex that slides along it",
+              core::cli::in_range(0.0, 180.0))
+      .flag("feature-edge-smoothing", "detect feature edges (--feature-angle); their vertices slide along them")
+      .flag("boundary-smoothing", "let boundary vertices slide along the boundary (default: fixed)")
+      .option("max-displacement", 0.0, "mm a vertex may move from its input position (0 = unbounded)",
+              core::cli::at_least(0.0))
+      .flag("ascii", "write ASCII PLY or VTK instead of binary")
+      .example("surfsmooth spleen.ply -o spleen_smooth.ply")
+      .example("surfsmooth skull.ply --method taubin --iterations 50 -o skull_smooth.ply")
+      .example("surfsmooth brain.ply --method sinc --pass-band 0.05 --max-displacement 0.5 -o brain_smooth.ply");
+}
+
+// Options that mean something for one method only: giving them to another is a mistake worth an error.
+void check_method_options(const core::cli::Args& args, core::SmoothMethod method) {
+  struct Owner {
+    const char* option;
+    std::vector<core::SmoothMethod> methods;
+    const char* names;
+  };
+  using M = core::SmoothMethod;
+  const Owner owners[] = {{"lambda", {M::laplace, M::taubin}, "laplace and taubin"},
+                          {"mu", {M::taubin}, "taubin"},
+                          {"pass-band", {M::taubin, M::sinc}, "taubin and sinc"},
+                          {"window", {M::sinc}, "sinc"},
+                          {"alpha", {M::hc}, "hc"},
+                          {"beta", {M::hc}, "hc"},
+                          {"convergence", {M::laplace}, "laplace"}};
+  for (const Owner& owner : owners) {
+    if (!args.given(owner.option)) continue;
+    bool is_owned = false;
+    for (M m : owner.methods) is_owned = is_owned || m == method;
+    if (!is_owned)
+      throw core::UsageError(std::string("--") + owner.option + " applies to --method " + owner.names + " only");
+  }
+  if (args.given("mu") && args.given("pass-band")) throw core::UsageError("give --mu or --pass-band, not both");
+}
+
+void run(const core::cli::Args& args, core::cli::Report& report) {
+  const core::SmoothMethod method = core::smooth_method_from_string(args.get<std::string>("method"));
+  check_method_options(args, method);
+
+  core::SmoothParams params;
+  params.method = method;
+  params.iterations = args.given("iterations") || method != core::SmoothMethod::sinc ? args.get<int>("iterations") : 20;
+  params.lambda = args.given("lambda") || method != core::SmoothMethod::taubin ? args.get<double>("lambda") : 0.33;
+  params.mu = args.get<double>("mu");
+  params.pass_band = args.get<double>("pass-band");
+  params.window = core::sinc_window_from_string(args.get<std::string>("window"));
+  params.alpha = args.get<double>("alpha");
+  params.beta = args.get<double>("beta");
+  params.convergence = args.get<double>("convergence");
+  params.stencil.feature_edge_smoothing = args.flag("feature-edge-smoothing");
+  params.stencil.feature_angle = args.get<double>("feature-angle");
+  params.stencil.boundary_smoothing = args.flag("boundary-smoothing");
+  params.stencil.edge_angle = args.get<double>("edge-angle");
+  params.max_displacement = args.get<double>("max-displacement");
+  params.threads = args.threads();
+  core::check_smooth_params(params);
+
+  const std::string& input = args.input();
+  core::SurfaceMesh mesh = formats::read_surface(input);
+  if (mesh.triangles.empty()) throw core::InputError("surface has no triangles", {input == "-" ? "stdin" : input});
+
+  // Wall and processor time of the smoothing alone (CPU time, of all threads, says more than wall time
+  // when other work shares the cores).
+  const auto start = std::chrono::steady_clock::now();
+  const std::clock_t cpu_start = std::clock();
+  const core::SmoothResult result = core::smooth(mesh, params, args.progress("smoothing"));
+  const double cpu_seconds = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
+  const std::chrono::duration<double> smoothing = std::chrono::steady_clock::now() - start;
+  formats::write_surface(mesh, args.output(), {args.flag("ascii"), args.provenance()});
+
+  report.add("points", mesh.n_vertices());
+  report.add("triangles", mesh.n_triangles());
+  report.add("method", core::to_string(method));
+  nlohmann::json parameters = {{"iterations", params.iterations}};
+  switch (method) {
+    case core::SmoothMethod::laplace:
+      parameters["lambda"] = params.lambda;
+      parameters["convergence"] = params.convergence;
+      break;
+    case core::SmoothMethod::taubin:
+      parameters["lambda"] = params.lambda;
+      parameters["mu"] = result.mu;
+      parameters["pass_band"] = 1 / params.lambda + 1 / result.mu;
+      break;
+    case core::SmoothMethod::hc:
+      parameters["alpha"] = params.alpha;
+      parameters["beta"] = params.beta;
+      break;
+    case core::SmoothMethod::sinc:
+      parameters["pass_band"] = params.pass_band;
+      parameters["window"] = core::to_string(params.window);
+      parameters["gain_at_zero"] = result.sinc_gain_at_zero;
+      break;
+  }
+  parameters["feature_edge_smoothing"] = params.stencil.feature_edge_smoothing;
+  parameters["feature_angle"] = params.stencil.feature_angle;
+  parameters["boundary_smoothing"] = params.stencil.boundary_smoothing;
+  parameters["edge_angle"] = params.stencil.edge_angle;
+  parameters["max_displacement"] = params.max_displacement;
+  report.add("parameters", parameters);
+  report.add("iterations", result.iterations);
+  report.add("vertices", nlohmann::json{{"simple", result.simple},
+                                        {"feature_edge", result.feature_edge},
+                                        {"boundary_edge", result.boundary_edge},
+                                        {"fixed", result.fixed},
+                                        {"isolated", result.isolated}});
+  nlohmann::json volume = {{"closed", result.is_closed}};
+  if (result.is_closed) {
+    volume["before"] = result.volume_before;
+    volume["after"] = result.volume_after;
+    volume["change_percent"] = result.volume_before != 0
+                                   ? 100.0 * (result.volume_after - result.volume_before) / result.volume_before
+                                   : 0.0;
+  }
+  report.add("volume", volume);
+  report.add("displacement", nlohmann::json{{"max", result.max_displacement},
+                                            {"mean", result.mean_displacement},
+                                            {"clamped", result.clamped}});
+  report.add("seconds_smoothing", smoothing.count());
+  report.add("cpu_seconds_smoothing", cpu_seconds);
+  report.add("output", args.output());
+}
+
+}  // namespace
+
+CORE_TOOL_MAIN(spec, run)

@@ -1,0 +1,64 @@
+#pragma once
+//! \file Constrained Delaunay tetrahedralization with quality refinement: TetGen 1.5 called through
+//! its library interface (tetgenio + tetrahedralize), never its program.
+//!
+//! TetGen's log (its printf output) never reaches stdout: it is captured while TetGen runs, copied
+//! to stderr as it comes when params.is_verbose, and parsed for the time of each phase and the
+//! Steiner point counts. TetGen's failures (it throws an int code in library mode) become
+//! ProcessingError with the reason in words. TetGen runs with its log on (no 'Q' is added) because
+//! the log is the only place it gives its phase times and Steiner counts; printing it costs nothing
+//! measurable. A 'Q' in the switches is respected (no phases then).
+//!
+//! What TetGen's quality bound guarantees (q B, TetGen 1.5 checktet4split): a tet is split while its
+//! radius-edge ratio exceeds B, unless its shortest edge is shorter than the insertion radius of one
+//! of its ends, which only points on the boundary have. So without optimization (O0) every tet
+//! above B has its shortest edge between two boundary points. The optimization that follows (O,
+//! level 2 by default) flips and smooths for dihedral angles and does not keep the bound.
+
+#include <string>
+#include <vector>
+
+#include "libcore/tetmesh/plc.h"
+#include "libcore/tetmesh/tet_mesh.h"
+#include "libcore/tetmesh/tetgen_switches.h"
+
+namespace core {
+
+//! One phase as TetGen's log times it (CPU seconds, TetGen's clock()).
+struct TetgenPhase {
+  std::string name;  //!< snake_case of TetGen's label: "delaunay", "constrained_delaunay", "refinement", ...
+  double seconds = 0;
+};
+
+struct TetgenResult {
+  //! 0-based. Tets as TetGen orders their corners (positive volume in TetMesh's convention); region
+  //! attribute 0 with 'A'. Faces are TetGen's boundary faces (all faces with 'f') with their markers,
+  //! oriented as TetGen writes them: their normals point into the mesh.
+  TetMesh mesh;
+  std::string switches;             //!< what TetGen ran with (tetgen_switches())
+  std::vector<TetgenPhase> phases;  //!< in TetGen's order, "total_running" last; empty with 'Q'
+  double seconds = 0;               //!< wall time of the TetGen call
+  //! Steiner points by kind, from TetGen's statistics; -1 when its log was silenced with 'Q'.
+  long steiner_inside = -1, steiner_on_facets = -1, steiner_on_segments = -1;
+  std::string log;                  //!< TetGen's whole output
+};
+
+//! \brief Tetrahedralizes `plc` with TetGen: points, facets (polygons, facet holes, markers), volume
+//!   holes and regions are passed as they are.
+//! \param name names the input in error messages
+//! \throw UsageError as tetgen_switches()
+//! \throw InputError when the PLC has no points, no facets, or a facet with an empty polygon
+//! \throw ProcessingError when TetGen fails, with its reason ("a self-intersection was detected",
+//!   "two very close input facets were detected", ...) and TetGen's own error line when it printed
+//!   one, or when it makes no tetrahedra
+//! \bug TetGen 1.5.0's terminatetetgen() frees the mesh before throwing, and the mesh's destructor
+//!   frees it again while the exception unwinds (a crash). tetgen_terminate.cpp replaces that
+//!   function (libtet calls it through the PLT) with one that only throws.
+//! \bug Not reentrant: TetGen's exact predicates use global state, and stdout is redirected
+//!   process-wide while TetGen runs. Call from one thread at a time.
+TetgenResult tetrahedralize(const Plc& plc, const TetgenParams& params, const std::string& name = {});
+
+//! TetGen's exit code in words (tetgen.h, terminatetetgen()).
+std::string tetgen_error_words(int code);
+
+}  // namespace core

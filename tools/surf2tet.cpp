@@ -1,0 +1,241 @@
+// surf2tet: constrained Delaunay tetrahedralization with quality refinement of a closed surface
+// (the thesis' step 4, TetGen -pq1.414), through TetGen's library interface.
+
+#include <chrono>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "formats/mesh_io.h"
+#include "formats/tetgen.h"
+#include "formats/vtk_legacy.h"
+#include "libcore/cli/tool_main.h"
+#include "libcore/errors.h"
+#include "libcore/io/atomic_output.h"
+#include "libcore/io/log.h"
+#include "libcore/surface/shell_nesting.h"
+#include "libcore/surface/surface_repair.h"
+#include "libcore/tetmesh/meshable_surface.h"
+#include "libcore/tetmesh/surface_plc.h"
+#include "libcore/tetmesh/tet_regions.h"
+#include "libcore/tetmesh/tetrahedralize.h"
+#include "libcore/util/peak_memory.h"
+
+namespace {
+
+core::cli::Spec spec() {
+  return core::cli::Spec("surf2tet", "tetrahedral mesh of a closed surface (TetGen: constrained Delaunay, quality refinement)")
+      .input("input", "closed surface (.ply, '-' = stdin), or a TetGen .poly/.smesh")
+      .output("basename of the outputs OUT.node, OUT.ele, OUT.face (boundary faces, normals pointing into the "
+              "mesh as TetGen writes them) and OUT.vtk")
+      .optional("switches", "TetGen switches as its program takes them, e.g. pq1.414 or -pq1.2a0.5V; p, z (and A "
+                            "with --regions) are added; other options append to them")
+      .option("radius-edge", 1.414, "radius-edge ratio bound (TetGen q); applies unless --switches is given without it",
+              core::cli::at_least(1.0))
+      .optional("min-dihedral", "minimum dihedral angle bound in degrees (TetGen q RATIO/ANGLE)", core::cli::in_range(0, 70))
+      .optional("max-volume", "maximum tet volume in mm^3 (TetGen a)", core::cli::at_least(0))
+      .option("optimize", 2, "mesh optimization level (TetGen O; 0 = none); added only when given",
+              core::cli::in_range(0, 9))
+      .flag("regions", "a region attribute per enclosed shell (1, 2, ... by shell), as cell data in OUT.vtk")
+      .flag("fill-cavities", "mesh the inside of cavities too (no hole seeds), as TetGen does with a bare surface")
+      .flag("repair", "repair the surface first, as surfrepair does with its defaults (merge duplicates, fill "
+                      "holes of up to 100 edges, remove self-intersections, orient shells)")
+      .flag("no-check", "skip the surface check (holes, non-manifold edges, self-intersections) for a surface known "
+                        "to be clean, e.g. by surfcheck; TetGen then reports what it finds")
+      .flag("no-vtk", "do not write OUT.vtk")
+      .flag("ascii", "write OUT.vtk as ASCII instead of binary")
+      .example("surf2tet spleen.ply -o spleen.1")
+      .example("surf2tet spleen.ply -o spleen.1 --switches pq1.414V --json")
+      .example("surf2tet two_tissues.ply -o tissues --regions --max-volume 2");
+}
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// "spleen.1" from "spleen.1", "spleen.1.node", ".ele", ".face" or ".vtk".
+std::string output_basename(const std::string& output) {
+  if (output == "-") throw core::UsageError("-o names a basename for several files; stdout cannot hold them");
+  for (const char* ext : {".node", ".ele", ".face", ".vtk"})
+    if (formats::extension_of(output) == ext) return output.substr(0, output.size() - std::string(ext).size());
+  return output;
+}
+
+// What TetGen gets, and what the report says about how it was made.
+struct Prepared {
+  core::Plc plc;
+  bool is_ply = false;
+  std::optional<core::ShellNesting> nesting;  // when the seeds were computed from the shells
+  std::vector<double> region_volumes;         // per region attribute k at k - 1, from the surface
+};
+
+nlohmann::json repair_summary(const core::RepairReport& r) {
+  return {{"merged_vertices", r.merged_vertices},
+          {"removed_faces", r.repeated_vertex_faces + r.duplicate_faces + r.fin_faces},
+          {"reversed_faces", r.reversed_faces},
+          {"holes_filled", r.holes_filled},
+          {"self_intersections_before", r.self_intersections_before},
+          {"triangles_out", r.triangles_out}};
+}
+
+// Reads the input; repairs, checks and seeds a triangle surface. A PLC file that brings its own
+// holes or regions keeps them: it is meshed as TetGen would mesh it.
+Prepared prepare(const core::cli::Args& args, const std::string& name, nlohmann::json& timing, core::cli::Report& report) {
+  const std::string& input = args.input();
+  const std::string ext = input == "-" ? ".ply" : formats::extension_of(input);
+  if (ext != ".ply" && ext != ".poly" && ext != ".smesh")
+    throw core::InputError("unsupported input '" + ext + "': surf2tet reads .ply, .poly or .smesh", {name});
+  Prepared prepared;
+  prepared.is_ply = ext == ".ply";
+  core::Plc& plc = prepared.plc;
+
+  auto start = std::chrono::steady_clock::now();
+  std::optional<core::SurfaceMesh> surface;
+  if (prepared.is_ply) {
+    surface = formats::read_surface(input);
+  } else {
+    plc = ext == ".poly" ? formats::read_poly(input) : formats::read_smesh(input);
+    if (plc.facets.empty()) throw core::InputError("the PLC has no facets", {name});
+    surface = core::plc_as_surface(plc);
+    if (!surface) core::log::warn("surface check skipped: not every facet is a single triangle (" + name + ")");
+  }
+  timing["read"] = seconds_since(start);
+  if (!surface) {
+    if (args.flag("repair")) throw core::UsageError("--repair needs a triangle surface");
+    if (args.flag("regions") && plc.regions.empty())
+      throw core::UsageError("--regions needs a triangle surface, or a PLC with its own regions");
+    return prepared;
+  }
+
+  if (args.flag("repair")) {
+    start = std::chrono::steady_clock::now();
+    core::RepairParams repair;
+    repair.float_coordinates = false;  // TetGen takes doubles: no need to round as a PLY would
+    repair.threads = args.threads();
+    report.add("repair", repair_summary(core::repair_surface(*surface, repair)));
+    if (!prepared.is_ply) {  // the PLC's facets become the repaired triangles; its own seeds stay
+      core::Plc repaired = core::surface_to_plc(*surface, core::ShellNesting{}, {}).plc;
+      plc.points = std::move(repaired.points);
+      plc.facets = std::move(repaired.facets);
+      plc.has_facet_markers = repaired.has_facet_markers;
+      plc.point_marker.clear();
+      plc.point_attributes.clear();
+      plc.n_point_attributes = 0;
+    }
+    timing["repair"] = seconds_since(start);
+  }
+  if (!args.flag("no-check")) {
+    start = std::chrono::steady_clock::now();
+    core::require_meshable_surface(*surface, name, args.threads());
+    timing["check"] = seconds_since(start);
+  }
+
+  const bool has_own_seeds = !prepared.is_ply && (!plc.holes.empty() || !plc.regions.empty());
+  if (has_own_seeds) return prepared;
+  start = std::chrono::steady_clock::now();
+  prepared.nesting = core::nest_shells(*surface, name);
+  core::SurfacePlcOptions options;
+  options.with_regions = args.flag("regions");
+  options.fill_cavities = args.flag("fill-cavities");
+  core::SurfacePlc seeded = core::surface_to_plc(*surface, *prepared.nesting, options);
+  prepared.region_volumes = std::move(seeded.region_volume);
+  if (prepared.is_ply) {
+    plc = std::move(seeded.plc);
+  } else {
+    plc.holes = std::move(seeded.plc.holes);
+    plc.regions = std::move(seeded.plc.regions);
+  }
+  timing["shells"] = seconds_since(start);
+  return prepared;
+}
+
+core::TetgenParams tetgen_params(const core::cli::Args& args) {
+  core::TetgenParams params;
+  if (args.given("switches")) params.switches = args.get<std::string>("switches");
+  // The default bound applies to meshes built from the named options, not to given switches.
+  if (args.given("radius-edge") || !args.given("switches")) params.radius_edge = args.get<double>("radius-edge");
+  if (args.given("min-dihedral")) params.min_dihedral = std::stod(args.get<std::string>("min-dihedral"));
+  if (args.given("max-volume")) params.max_volume = std::stod(args.get<std::string>("max-volume"));
+  if (args.given("optimize")) params.optimize = args.get<int>("optimize");
+  params.with_regions = args.flag("regions");
+  params.is_verbose = args.verbose();
+  return params;
+}
+
+// OUT.node, OUT.ele, OUT.face and OUT.vtk, committed together: a failure leaves none of them.
+nlohmann::json write_outputs(const core::cli::Args& args, const core::TetMesh& mesh, const std::string& basename,
+                             bool is_ply) {
+  core::io::OutputSet outputs;
+  formats::TetgenWriteOptions tetgen;
+  tetgen.provenance = args.provenance();
+  tetgen.first_index = is_ply ? 0 : 1;  // as TetGen writes them: PLY indices are 0-based
+  formats::write_tetgen_mesh(mesh, basename, outputs, tetgen);
+  nlohmann::json written = {basename + ".node", basename + ".ele"};
+  if (!mesh.faces.empty()) written.push_back(basename + ".face");
+  if (!args.flag("no-vtk")) {
+    formats::VtkWriteOptions vtk;
+    vtk.is_binary = !args.flag("ascii");
+    vtk.provenance = args.provenance();
+    formats::write_vtk_tets(mesh, outputs.add(basename + ".vtk", vtk.is_binary).stream(), vtk);
+    written.push_back(basename + ".vtk");
+  }
+  outputs.commit_all();
+  return written;
+}
+
+void run(const core::cli::Args& args, core::cli::Report& report) {
+  const std::string name = args.input() == "-" ? "stdin" : args.input();
+  const std::string basename = output_basename(args.output());
+  nlohmann::json timing;
+  const Prepared prepared = prepare(args, name, timing, report);
+  const core::TetgenResult result = core::tetrahedralize(prepared.plc, tetgen_params(args), name);
+  timing["tetgen"] = result.seconds;
+  const auto start = std::chrono::steady_clock::now();
+  const nlohmann::json written = write_outputs(args, result.mesh, basename, prepared.is_ply);
+  timing["write"] = seconds_since(start);
+
+  const auto regions = core::region_volumes(result.mesh);
+  double volume = 0;
+  for (const auto& r : regions) volume += r.volume;
+  report.add("input", name);
+  report.add("switches", result.switches);
+  report.add("points_in", prepared.plc.points.size());
+  report.add("facets_in", prepared.plc.facets.size());
+  if (prepared.nesting) {
+    report.add("shells", prepared.nesting->shells.size());
+    report.add("cavities", prepared.nesting->cavity_count());
+    report.add("enclosed_volume", prepared.nesting->enclosed_volume(args.flag("fill-cavities")));
+  }
+  report.add("points", result.mesh.n_points());
+  report.add("tets", result.mesh.n_tets());
+  report.add("faces", result.mesh.faces.size());
+  report.add("steiner_points",
+             static_cast<long long>(result.mesh.n_points()) - static_cast<long long>(prepared.plc.points.size()));
+  if (result.steiner_inside >= 0)
+    report.add("steiner", nlohmann::json{{"inside", result.steiner_inside},
+                                         {"on_facets", result.steiner_on_facets},
+                                         {"on_segments", result.steiner_on_segments}});
+  report.add("volume", volume);
+  if (result.mesh.has_region()) {
+    nlohmann::json per_region = nlohmann::json::object();
+    for (const auto& r : regions) {
+      nlohmann::json j = {{"tets", r.tets}, {"volume", r.volume}};
+      const auto k = static_cast<std::size_t>(r.attribute);
+      if (r.attribute == static_cast<double>(k) && k >= 1 && k <= prepared.region_volumes.size())
+        j["enclosed_volume"] = prepared.region_volumes[k - 1];
+      per_region[core::cli::format_number(r.attribute, 17)] = j;
+    }
+    report.add("region_count", regions.size());
+    report.add("regions", per_region);
+  }
+  nlohmann::json phases = nlohmann::json::object();
+  for (const auto& phase : result.phases) phases[phase.name] = phase.seconds;
+  if (!result.phases.empty()) report.add("tetgen_phases", phases);
+  report.add("timing", timing);
+  report.add("peak_memory_kb", core::peak_memory_bytes() / 1024);
+  report.add("outputs", written);
+}
+
+}  // namespace
+
+CORE_TOOL_MAIN(spec, run)

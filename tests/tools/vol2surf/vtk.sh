@@ -1,0 +1,37 @@
+# VTK's marching cubes on the same data, spacing and origin as the reference: the vertex sets within
+# 1e-4 mm of each other (symmetric Hausdorff) and the triangle counts within 1 %, for a smooth image
+# (vtkMarchingCubes, vtkFlyingEdges3D) and for one label of a label map (vtkDiscreteFlyingEdges3D).
+. "$(dirname "$0")/../lib.sh"
+require_python_module vtk
+require_python_module scipy
+VOLUMES="$(dirname "$0")/volumes.py"
+"$PY" "$VOLUMES" field field.mha
+dcm2vol field.mha --image -o field.vdb -q
+vol2surf field.vdb --iso 37.3 -o field.ply --json >field.json
+"$PY" "$VOLUMES" spheres spheres.mha
+dcm2vol spheres.mha --labels -o spheres.vdb -q
+vol2surf spheres.vdb --label 3 -o label3.ply --json >label3.json
+cat >compare.py <<'PY'
+import sys, vtk
+import numpy as np
+from vtk.util import numpy_support as ns
+from scipy.spatial import cKDTree
+volume, surface, filter_name, value = sys.argv[1], sys.argv[2], sys.argv[3], float(sys.argv[4])
+reader = vtk.vtkMetaImageReader(); reader.SetFileName(volume); reader.Update()
+f = {"mc": vtk.vtkMarchingCubes, "fe": vtk.vtkFlyingEdges3D, "dfe": vtk.vtkDiscreteFlyingEdges3D}[filter_name]()
+f.SetInputConnection(reader.GetOutputPort()); f.SetValue(0, value); f.Update()
+theirs = ns.vtk_to_numpy(f.GetOutput().GetPoints().GetData()).astype(float)
+ply = vtk.vtkPLYReader(); ply.SetFileName(surface); ply.Update()
+ours = ns.vtk_to_numpy(ply.GetOutput().GetPoints().GetData()).astype(float)
+distance = max(cKDTree(theirs).query(ours)[0].max(), cKDTree(ours).query(theirs)[0].max())
+print(ply.GetOutput().GetNumberOfCells(), f.GetOutput().GetNumberOfCells(), distance)
+PY
+check() {  # VOLUME SURFACE FILTER VALUE WHAT
+  read -r ours theirs distance < <("$PY" compare.py "$1" "$2" "$3" "$4")
+  echo "$5: ours $ours triangles, VTK $3 $theirs; vertex sets $distance mm apart"
+  near "$distance" 0 1e-4 || fail "$5: vertices $distance mm from VTK's"
+  near "$ours" "$theirs" "$("$PY" -c "print(0.01 * $theirs)")" || fail "$5: $ours triangles, VTK $theirs"
+}
+check field.mha field.ply mc 37.3 "smooth image at 37.3"
+check field.mha field.ply fe 37.3 "smooth image at 37.3"
+check spheres.mha label3.ply dfe 3 "label 3"

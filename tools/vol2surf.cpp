@@ -1,0 +1,202 @@
+// vol2surf: the isosurface of a grey level or of one label of a volume, as a triangle surface in
+// millimetres (the thesis' vtkContourFilter step): marching cubes as VTK's, watertight and manifold,
+// or OpenVDB's adaptive mesher.
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <string>
+
+#include "formats/mesh_io.h"
+#include "formats/vdb.h"
+#include "libcore/cli/tool_main.h"
+#include "libcore/errors.h"
+#include "libcore/io/log.h"
+#include "libcore/surface/marching_cubes.h"
+#include "libcore/surface/surface_volume.h"
+#include "libcore/surface/topology.h"
+#include "libcore/surface/vdb_mesher.h"
+#include "libcore/volume/volume.h"
+
+namespace {
+
+core::cli::Spec spec() {
+  return core::cli::Spec("vol2surf", "isosurface of a grey level or of one label of a volume")
+      .input("input", "volume (.vdb, '-' = stdin)")
+      .output("surface (.ply, or .vtk polydata; '-' = binary PLY on stdout)")
+      .optional("iso", "iso value: inside is value >= iso (default: 127.5 for a 0..255 mask, i.e. an image with "
+                       "values in 0..255 reaching above 127.5; with --label, 0.5 of the label's 0/1 indicator; "
+                       "required for other images)")
+      .optional("label", "surface of this label (value == label); default for a labels volume with one label")
+      .option("method", "mc", "mc: marching cubes (VTK's vertices and triangles, watertight); vdb: OpenVDB's mesher",
+              core::cli::one_of({"mc", "vdb"}))
+      .option("adaptivity", 0.0, "--method vdb: 0 uniform .. 1 fewest triangles on flat parts", core::cli::in_range(0.0, 1.0))
+      .flag("pad", "surround the volume by one outside voxel, closing the surface where it meets the border")
+      .flag("ascii", "write ASCII PLY instead of binary")
+      .example("vol2surf frog.vdb --label 14 -o spleen.ply")
+      .example("vol2surf mask.vdb -o tissue.ply --pad")
+      .example("vol2surf ct.vdb --iso 300 --method vdb --adaptivity 0.5 -o bone.ply --json");
+}
+
+double parse_number(const std::string& option, const std::string& text) {
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !std::isfinite(value))
+    throw core::UsageError("--" + option + " wants a number, got '" + text + "'");
+  return value;
+}
+
+int parse_label(const std::string& text) {
+  char* end = nullptr;
+  const long value = std::strtol(text.c_str(), &end, 10);
+  if (text.empty() || *end != '\0' || value < INT32_MIN || value > INT32_MAX)
+    throw core::UsageError("--label wants a whole number, got '" + text + "'");
+  if (value == 0) throw core::UsageError("--label 0 is the background, not a label");
+  return static_cast<int>(value);
+}
+
+std::string labels_text(const core::Volume& volume) {
+  std::string text;
+  for (const auto& [label, count] : volume.label_counts()) text += (text.empty() ? "" : ", ") + std::to_string(label);
+  return text.empty() ? "none" : text;
+}
+
+// What the user asked for, with the defaults of --help filled in.
+core::IsoSurfaceParams iso_params(const core::cli::Args& args, const core::Volume& volume, const std::string& input) {
+  core::IsoSurfaceParams params;
+  params.pad = args.flag("pad");
+  params.threads = args.threads();
+  const bool has_iso = args.given("iso");
+  if (has_iso) params.iso = parse_number("iso", args.get<std::string>("iso"));
+  if (args.given("label")) {
+    params.label = parse_label(args.get<std::string>("label"));
+    if (!has_iso) params.iso = 0.5;
+    return params;
+  }
+  if (has_iso) return params;
+  if (volume.kind() == core::VolumeKind::labels) {
+    const auto counts = volume.label_counts();
+    if (counts.size() != 1)
+      throw core::UsageError("a labels volume needs --label (labels present: " + labels_text(volume) + ")", {input});
+    params.label = counts.begin()->first;
+    params.iso = 0.5;
+    return params;
+  }
+  const core::ValueRange range = volume.value_range();
+  if (range.min >= 0 && range.max <= 255 && range.max > 127.5) {
+    params.iso = 127.5;  // a 0/255 mask (volseg), perhaps blurred: half way, as in the thesis
+    return params;
+  }
+  throw core::UsageError("an image needs --iso (value range " + core::cli::format_number(range.min) + " .. " +
+                             core::cli::format_number(range.max) + ")",
+                         {input});
+}
+
+void run(const core::cli::Args& args, core::cli::Report& report) {
+  const std::string& input = args.input();
+  const std::string where = input == "-" ? "stdin" : input;
+  const std::string method = args.get<std::string>("method");
+  if (method == "mc" && args.given("adaptivity")) throw core::UsageError("--adaptivity applies to --method vdb");
+
+  using clock = std::chrono::steady_clock;
+  const auto start = clock::now();
+  const core::Volume volume = formats::read_vdb(input);
+  const auto read = clock::now();
+  const core::IsoSurfaceParams params = iso_params(args, volume, where);
+
+  core::SurfaceMesh mesh;
+  core::MarchingCubesStats stats;
+  try {
+    if (method == "mc") {
+      mesh = core::marching_cubes(volume, params, &stats, args.progress("marching cubes"));
+    } else {
+      core::VdbMesherParams mesher;
+      mesher.adaptivity = args.get<double>("adaptivity");
+      mesh = core::vdb_isosurface(volume, params, mesher);
+    }
+  } catch (const core::InputError& e) {
+    if (!e.where().path.empty()) throw;
+    throw core::InputError(e.what(), {where});
+  }
+  if (mesh.triangles.empty())
+    throw core::InputError(std::string("the isosurface is empty") +
+                               (params.pad ? "" : " (a volume one voxel thick has no cubes: try --pad)"),
+                           {where});
+  const auto meshed = clock::now();
+
+  const core::SurfaceTopology topology(mesh);
+  const core::Shells shells = core::face_shells(topology);
+  const auto per_shell = core::shell_topology(topology, shells);
+  std::size_t boundary_edges = 0, non_manifold_edges = 0, non_manifold_vertices = 0;
+  long genus = 0;
+  for (const auto& shell : per_shell) {
+    boundary_edges += shell.boundary_edges;
+    non_manifold_edges += shell.non_manifold_edges;
+    non_manifold_vertices += shell.non_manifold_vertices;
+    genus = (genus < 0 || shell.genus < 0) ? -1 : genus + shell.genus;
+  }
+  const bool is_closed = boundary_edges == 0 && non_manifold_edges == 0;
+  const double volume_mm3 = core::enclosed_volume(mesh);
+
+  formats::write_surface(mesh, args.output(), {args.flag("ascii"), args.provenance()});
+  const auto written = clock::now();
+
+  if (boundary_edges > 0)
+    core::log::warn("the surface is open: " + std::to_string(boundary_edges) +
+                    " boundary edges where it meets the volume border (--pad closes it)");
+  if (non_manifold_edges > 0 || non_manifold_vertices > 0)
+    core::log::warn("the surface is not manifold: " + std::to_string(non_manifold_edges) + " edges with more than two triangles, " +
+                    std::to_string(non_manifold_vertices) + " pinched vertices");
+  if (stats.kept_degenerate_triangles > 0)
+    core::log::warn(std::to_string(stats.kept_degenerate_triangles) +
+                    " zero-area triangles kept where voxels hold exactly the iso value (merging them would break the surface)");
+
+  const auto seconds = [](clock::time_point a, clock::time_point b) { return std::chrono::duration<double>(b - a).count(); };
+  report.add("input", input);
+  report.add("output", args.output());
+  report.add("method", method);
+  report.add("iso", params.iso);
+  report.add("label", params.label ? nlohmann::json(*params.label) : nlohmann::json(nullptr));
+  report.add("pad", params.pad);
+  if (method == "vdb") report.add("adaptivity", args.get<double>("adaptivity"));
+  report.add("triangles", mesh.n_triangles());
+  report.add("vertices", mesh.n_vertices());
+  report.add("euler_characteristic", core::euler_characteristic(topology));
+  report.add("genus", genus);
+  report.add("shells", shells.count);
+  report.add("closed", is_closed);
+  report.add("boundary_edges", boundary_edges);
+  report.add("non_manifold_edges", non_manifold_edges);
+  report.add("non_manifold_vertices", non_manifold_vertices);
+  report.add("enclosed_volume", volume_mm3);
+  if (method == "mc") {
+    report.add("merged_vertices", stats.merged_vertices);
+    report.add("removed_triangles", stats.removed_triangles);
+    report.add("split_points", stats.split_points);
+    report.add("kept_degenerate_triangles", stats.kept_degenerate_triangles);
+    report.add("domain", nlohmann::json{{"lo", stats.domain.lo}, {"hi", stats.domain.hi}});
+  }
+  report.add("threads", params.threads);
+  report.add("seconds_read", seconds(start, read));
+  report.add("seconds_mesh", seconds(read, meshed));
+  report.add("seconds_write", seconds(meshed, written));
+
+  using core::cli::format_number;
+  std::string text;
+  text += where + " -> " + args.output() + "\n";
+  text += "method: " + method + (method == "vdb" ? " (adaptivity " + format_number(args.get<double>("adaptivity")) + ")" : "") +
+          ", iso " + format_number(params.iso) + (params.label ? " of label " + std::to_string(*params.label) : "") +
+          (params.pad ? ", padded" : "") + "\n";
+  text += "triangles: " + std::to_string(mesh.n_triangles()) + ", vertices: " + std::to_string(mesh.n_vertices()) + "\n";
+  text += "shells: " + std::to_string(shells.count) + ", euler characteristic: " + std::to_string(core::euler_characteristic(topology)) +
+          ", genus: " + (genus < 0 ? std::string("undefined") : std::to_string(genus)) + ", " +
+          (is_closed ? "closed" : "open (" + std::to_string(boundary_edges) + " boundary edges)") + "\n";
+  text += "enclosed volume: " + format_number(volume_mm3, 8) + " mm^3\n";
+  text += "time: read " + format_number(seconds(start, read), 3) + " s, mesh " + format_number(seconds(read, meshed), 3) +
+          " s, write " + format_number(seconds(meshed, written), 3) + " s\n";
+  report.set_text(text);
+}
+
+}  // namespace
+
+CORE_TOOL_MAIN(spec, run)

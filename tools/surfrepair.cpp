@@ -78,6 +78,8 @@ void run(const core::cli::Args& args, core::cli::Report& report) {
   report.add("vertices_out", repair.vertices_out);
   report.add("triangles_out", repair.triangles_out);
   report.add("changes", changes_of(repair));
+  // How far the fallback of the self-intersection removal had to reach (not a count of changes).
+  if (repair.refill_rings >= 0) report.add("refill_rings", repair.refill_rings);
   report.add("parameters", nlohmann::json{{"merge_distance", params.merge_distance},
                                           {"max_hole_edges", params.max_hole_edges},
                                           {"remove_self_intersections", params.remove_self_intersections}});

@@ -21,6 +21,8 @@
 #include <array>
 #include <cstdint>
 #include <iterator>
+#include <tuple>
+#include <utility>
 #include <set>
 #include <string>
 
@@ -88,44 +90,92 @@ std::vector<std::pair<Face, Face>> intersecting_pairs(const Mesh& mesh) {
 
 std::size_t count_intersections(const Mesh& mesh) { return intersecting_pairs(mesh).size(); }
 
-// What PMP's experimental removal leaves: the faces of each remaining pair and `round` rings of
-// faces around them are removed, and each hole this opens is refilled by PMP::triangulate_hole;
-// the rings grow each round until no intersection is left or `rounds` are spent. Only holes made
-// here are filled, so the hole-size limit of step 7 still holds for the others. A round that would
-// remove more than `budget` of the faces is not done: that is no longer a local repair (two
-// interpenetrating shells would be deleted whole), and the intersections are left to be reported.
-void remove_and_refill(Mesh& mesh, int rounds, double budget, RepairReport& report) {
-  const double limit = budget * static_cast<double>(mesh.number_of_faces());
-  for (int round = 0; round < rounds; ++round) {
-    const auto pairs = intersecting_pairs(mesh);
-    if (pairs.empty()) return;
-    std::set<Face> doomed;
-    for (const auto& [a, b] : pairs) {
-      doomed.insert(a);
-      doomed.insert(b);
-    }
-    for (int ring = 0; ring < round + 1; ++ring) {
-      std::set<Face> grown = doomed;
-      for (Face f : doomed)
-        for (Vertex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
-          for (Face g : CGAL::faces_around_target(mesh.halfedge(v), mesh))
-            if (g != Mesh::null_face()) grown.insert(g);
-      doomed = std::move(grown);
-    }
-    if (static_cast<double>(doomed.size()) > limit) return;
-    std::vector<Halfedge> sides;
+// V - E + F and the number of connected components: what a local repair must not change.
+std::pair<long, std::size_t> topology_of(Mesh& mesh) {
+  const long euler = static_cast<long>(mesh.number_of_vertices()) - static_cast<long>(mesh.number_of_edges()) +
+                     static_cast<long>(mesh.number_of_faces());
+  auto component = mesh.add_property_map<Face, std::size_t>("f:topology_component", 0).first;
+  const std::size_t n = PMP::connected_components(mesh, component);
+  mesh.remove_property_map(component);
+  return {euler, n};
+}
+
+// One attempt of the fallback on a copy of `mesh`: the faces of the intersecting `pairs` and `rings`
+// rings of faces around them are removed, and every hole this opens is refilled by
+// PMP::triangulate_refine_and_fair_hole (the patch follows the curvature around it, so it does not
+// cut the surface again as a flat patch might; plain triangulate_and_refine_hole when fairing
+// fails). The attempt counts only if every hole closed, the shells and V - E + F stayed (a hole
+// through the shell's middle would otherwise close as two shells), no vertex became non-manifold
+// and no intersection is left. False when the region grew past `limit` faces.
+enum class Attempt { repaired, failed, too_large };
+
+Attempt remove_and_refill_once(const Mesh& mesh, const std::pair<long, std::size_t>& topology,
+                               const std::vector<std::pair<Face, Face>>& pairs, int rings, double limit, Mesh& result,
+                               std::size_t& removed, std::size_t& added) {
+  std::set<Face> doomed;
+  for (const auto& [a, b] : pairs) {
+    doomed.insert(a);
+    doomed.insert(b);
+  }
+  for (int ring = 0; ring < rings; ++ring) {
+    std::set<Face> grown = doomed;
     for (Face f : doomed)
-      for (Halfedge h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh)) sides.push_back(h);
-    for (Face f : doomed) CGAL::Euler::remove_face(mesh.halfedge(f), mesh);
-    // (Halfedges of removed elements stay addressable until collect_garbage(), so `sides` is safe.)
-    report.refill_removed_faces += doomed.size();
-    std::set<Halfedge> visited;
-    for (Halfedge h : sides) {
-      if (mesh.is_removed(h) || !mesh.is_border(h) || visited.count(h)) continue;
-      for (Halfedge g : CGAL::halfedges_around_face(h, mesh)) visited.insert(g);
-      std::vector<Face> patch;
-      PMP::triangulate_hole(mesh, h, std::back_inserter(patch));
-      report.refill_added_faces += patch.size();
+      for (Vertex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
+        for (Face g : CGAL::faces_around_target(mesh.halfedge(v), mesh))
+          if (g != Mesh::null_face()) grown.insert(g);
+    doomed = std::move(grown);
+  }
+  if (static_cast<double>(doomed.size()) > limit) return Attempt::too_large;
+  result = mesh;  // indices are kept by the copy (garbage was collected before)
+  std::vector<Halfedge> sides;
+  for (Face f : doomed)
+    for (Halfedge h : CGAL::halfedges_around_face(result.halfedge(f), result)) sides.push_back(h);
+  for (Face f : doomed) CGAL::Euler::remove_face(result.halfedge(f), result);
+  // (Halfedges of removed elements stay addressable until collect_garbage(), so `sides` is safe.)
+  removed = doomed.size();
+  added = 0;
+  std::set<Halfedge> visited;
+  for (Halfedge h : sides) {
+    if (result.is_removed(h) || !result.is_border(h) || visited.count(h)) continue;
+    for (Halfedge g : CGAL::halfedges_around_face(h, result)) visited.insert(g);
+    std::vector<Face> patch;
+    std::vector<Vertex> new_vertices;
+    const bool is_faired = std::get<0>(PMP::triangulate_refine_and_fair_hole(result, h, std::back_inserter(patch),
+                                                                             std::back_inserter(new_vertices)));
+    if (!is_faired && patch.empty())
+      PMP::triangulate_and_refine_hole(result, h, std::back_inserter(patch), std::back_inserter(new_vertices));
+    if (patch.empty()) return Attempt::failed;
+    added += patch.size();
+  }
+  result.collect_garbage();
+  for (Halfedge h : result.halfedges())
+    if (result.is_border(h) && !mesh.is_border(h)) return Attempt::failed;  // (cannot happen when all closed)
+  std::vector<Halfedge> pinched;
+  PMP::non_manifold_vertices(result, std::back_inserter(pinched));
+  if (!pinched.empty() || topology_of(result) != topology) return Attempt::failed;
+  return count_intersections(result) == 0 ? Attempt::repaired : Attempt::failed;
+}
+
+// What PMP's experimental removal leaves: attempts with 0, 1, 2, ... `max_rings` rings around the
+// intersecting faces, each on the mesh as it was, until one leaves no intersection. An attempt that
+// would remove more than `budget` of the faces is not made: that is no longer a local repair (two
+// interpenetrating shells would be deleted whole), and the intersections are left to be reported.
+void remove_and_refill(Mesh& mesh, int max_rings, double budget, RepairReport& report) {
+  const auto pairs = intersecting_pairs(mesh);
+  if (pairs.empty()) return;
+  const double limit = budget * static_cast<double>(mesh.number_of_faces());
+  const auto topology = topology_of(mesh);
+  for (int rings = 0; rings <= max_rings; ++rings) {
+    Mesh result;
+    std::size_t removed = 0, added = 0;
+    const Attempt attempt = remove_and_refill_once(mesh, topology, pairs, rings, limit, result, removed, added);
+    if (attempt == Attempt::too_large) return;
+    if (attempt == Attempt::repaired) {
+      mesh = std::move(result);
+      report.refill_removed_faces += removed;
+      report.refill_added_faces += added;
+      report.refill_rings = rings;
+      return;
     }
   }
 }
@@ -240,7 +290,7 @@ void repair_with_cgal(SurfaceMesh& input, std::vector<int>& source, std::vector<
     }
     auto old_map = mesh.property_map<Face, char>("f:old").first;
     mesh.remove_property_map(old_map);
-    if (count_intersections(mesh) > 0) remove_and_refill(mesh, 4, budget, report);
+    if (count_intersections(mesh) > 0) remove_and_refill(mesh, 6, budget, report);
     mesh.collect_garbage();
     report.self_intersections_removed = count_intersections(mesh) == 0;
   }

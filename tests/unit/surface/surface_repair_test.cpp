@@ -7,6 +7,7 @@
 #include <string>
 
 #include "libcore/errors.h"
+#include "libcore/surface/surface_volume.h"
 #include "tests/support/surface_shapes.h"
 
 namespace {
@@ -209,6 +210,14 @@ TEST(SurfaceRepair, RemovesAFacePushedThrough) {
   EXPECT_TRUE(r.self_intersections_removed);
   EXPECT_EQ(r.after.shells, 1);
   EXPECT_EQ(r.after.genus, 0);
+  // A local repair: at most 5% of the faces replaced, the rest of the sphere where it was.
+  EXPECT_LE(r.pmp_removed_faces + r.refill_removed_faces, 16u);
+  EXPECT_GT(r.pmp_removed_faces + r.refill_removed_faces, 0u);
+  for (const auto& p : m.points) {
+    EXPECT_LE(core::norm(p), 10.0 + 1e-5);
+    EXPECT_GE(core::norm(p), 8.0);
+  }
+  EXPECT_NEAR(r.after.enclosed_volume, core::enclosed_volume(test::icosphere(2, 10.0)), 0.05 * r.after.enclosed_volume);
   // Kept or refused: without removal the result is not clean and says why.
   SurfaceMesh kept = test::icosphere(2, 10.0);
   kept.points[0] = -1.3 * kept.points[0] + core::Vec3{0.37, -0.21, 0.13};

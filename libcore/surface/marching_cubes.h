@@ -7,11 +7,12 @@
 //!   between voxel centres, as vtkDiscreteFlyingEdges3D puts it).
 //! - Vertices are interpolated linearly along lattice edges from the lower voxel, as VTK does, one
 //!   vertex per lattice edge; so on the same data, spacing and origin the vertices are VTK's.
-//! - The case table (marching_cubes_table.h) separates the inside corners of ambiguous faces, as VTK's,
-//!   and has the same triangle count per case, so the result has VTK's triangle count. Unlike VTK's
-//!   table it never joins two vertices of one face by a diagonal, so the surface is watertight and
-//!   edge-manifold on any input: closed wherever it does not meet the border of the volume (`pad`
-//!   closes it there too).
+//! - The case table (marching_cubes_table.h) is VTK's: the same triangles per case, so on the same
+//!   data the surface is VTK's (vtkMarchingCubes, vtkFlyingEdges3D, vtkDiscreteFlyingEdges3D). That
+//!   table separates the inside corners of ambiguous faces and never joins two vertices of one face
+//!   by a diagonal (checked when the table is built), so the surface is watertight and edge-manifold
+//!   on any input: closed wherever it does not meet the border of the volume (`pad` closes it there
+//!   too).
 //! - Triangles face from inside to outside for either handedness of the grid transform (they are
 //!   flipped when its determinant is negative), so a closed surface encloses a positive volume.
 //! - A value exactly equal to iso puts the vertices of all the lattice edges leaving that voxel centre

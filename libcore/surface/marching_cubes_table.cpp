@@ -43,15 +43,6 @@ Vec3 edge_middle(int edge) {
   return 0.5 * (corner_point(c[0]) + corner_point(c[1]));
 }
 
-double smallest_angle(Vec3 a, Vec3 b, Vec3 c) {
-  auto angle = [](Vec3 p, Vec3 q, Vec3 r) {
-    const Vec3 u = q - p, v = r - p;
-    const double cosine = dot(u, v) / (norm(u) * norm(v));
-    return std::acos(std::max(-1.0, std::min(1.0, cosine)));
-  };
-  return std::min(angle(a, b, c), std::min(angle(b, c, a), angle(c, a, b)));
-}
-
 struct Segment {
   int from, to;  // cube edges
 };
@@ -117,77 +108,145 @@ std::vector<Segment> face_segments(int pattern) {
   return segments;
 }
 
-// Triangulates the loop (cube edges in order) without diagonals inside a face, preferring the
-// largest smallest angle for vertices at edge middles (dynamic programming over sub-polygons).
-std::vector<std::array<int, 3>> fill_loop(const std::vector<int>& loop) {
-  const int n = static_cast<int>(loop.size());
-  if (n < 3) throw std::logic_error("marching cubes table: a loop of fewer than 3 edges");
-  auto is_allowed = [&](int a, int b) {
-    const int gap = (b - a + n) % n;
-    return gap == 1 || gap == n - 1 || !share_face(loop[static_cast<std::size_t>(a)], loop[static_cast<std::size_t>(b)]);
-  };
-  constexpr double none = -1.0;
-  std::vector<double> quality(static_cast<std::size_t>(n * n), none);
-  std::vector<int> split(static_cast<std::size_t>(n * n), -1);
-  auto at = [n](int i, int j) { return static_cast<std::size_t>(i * n + j); };
-  for (int i = 0; i + 1 < n; ++i) quality[at(i, i + 1)] = 10.0;  // an edge: nothing to fill
-  for (int length = 2; length < n; ++length) {
-    for (int i = 0; i + length < n; ++i) {
-      const int j = i + length;
-      if (!is_allowed(i, j)) continue;
-      for (int k = i + 1; k < j; ++k) {
-        if (quality[at(i, k)] < 0 || quality[at(k, j)] < 0) continue;
-        const double q = std::min({smallest_angle(edge_middle(loop[static_cast<std::size_t>(i)]),
-                                                  edge_middle(loop[static_cast<std::size_t>(k)]),
-                                                  edge_middle(loop[static_cast<std::size_t>(j)])),
-                                   quality[at(i, k)], quality[at(k, j)]});
-        if (q > quality[at(i, j)] + 1e-9) {  // ties keep the first k: the table does not depend on rounding
-          quality[at(i, j)] = q;
-          split[at(i, j)] = k;
-        }
-      }
-    }
-  }
-  if (quality[at(0, n - 1)] < 0) throw std::logic_error("marching cubes table: a loop cannot be filled");
+// VTK's triangles per case (vtkMarchingCubesTriangleCases, VTK 9.1, BSD-3-Clause; the same table
+// drives vtkMarchingCubes, vtkFlyingEdges3D and vtkDiscreteFlyingEdges3D), in this file's edge
+// numbering, recorded by running vtkMarchingCubes on each 2x2x2 pattern at iso 0.5 (every vertex then
+// sits at the middle of its edge, which names the edge). Taking VTK's triangles, not only its contour,
+// is what makes the surface VTK's: a loop of 4 to 7 vertices on a non-planar contour can be filled in
+// several ways, and each way is another surface (up to a tenth of a voxel apart).
+constexpr std::int8_t kVtkTriangles[256][3 * kMaxCaseTriangles] = {
+    {}, {0, 4, 8}, {0, 9, 5}, {5, 4, 8, 9, 5, 8}, {4, 1, 10}, {0, 1, 10, 8, 0, 10}, {5, 0, 9, 1, 10, 4},
+    {5, 1, 10, 5, 10, 9, 9, 10, 8}, {5, 11, 1}, {0, 4, 8, 5, 11, 1}, {9, 11, 1, 0, 9, 1},
+    {1, 4, 8, 1, 8, 11, 11, 8, 9}, {4, 5, 11, 10, 4, 11}, {0, 5, 11, 0, 11, 8, 8, 11, 10},
+    {4, 0, 9, 4, 9, 10, 10, 9, 11}, {9, 11, 8, 11, 10, 8}, {2, 8, 6}, {2, 0, 4, 6, 2, 4}, {0, 9, 5, 8, 6, 2},
+    {2, 9, 5, 2, 5, 6, 6, 5, 4}, {8, 6, 2, 4, 1, 10}, {10, 6, 2, 10, 2, 1, 1, 2, 0}, {9, 5, 0, 8, 6, 2, 1, 10, 4},
+    {2, 10, 6, 9, 10, 2, 9, 1, 10, 9, 5, 1}, {5, 11, 1, 8, 6, 2}, {4, 6, 2, 4, 2, 0, 5, 11, 1},
+    {9, 11, 1, 9, 1, 0, 8, 6, 2}, {1, 9, 11, 1, 6, 9, 1, 4, 6, 6, 2, 9}, {4, 5, 11, 4, 11, 10, 6, 2, 8},
+    {5, 11, 10, 5, 10, 2, 5, 2, 0, 6, 2, 10}, {2, 8, 6, 9, 10, 0, 9, 11, 10, 10, 4, 0},
+    {2, 10, 6, 2, 9, 10, 9, 11, 10}, {9, 2, 7}, {9, 2, 7, 0, 4, 8}, {0, 2, 7, 5, 0, 7}, {8, 2, 7, 8, 7, 4, 4, 7, 5},
+    {9, 2, 7, 1, 10, 4}, {0, 1, 10, 0, 10, 8, 2, 7, 9}, {0, 2, 7, 0, 7, 5, 1, 10, 4},
+    {1, 7, 5, 1, 8, 7, 1, 10, 8, 2, 7, 8}, {5, 11, 1, 9, 2, 7}, {4, 8, 0, 5, 11, 1, 2, 7, 9},
+    {7, 11, 1, 7, 1, 2, 2, 1, 0}, {1, 7, 11, 4, 7, 1, 4, 2, 7, 4, 8, 2}, {11, 10, 4, 11, 4, 5, 9, 2, 7},
+    {2, 7, 9, 0, 5, 8, 8, 5, 11, 8, 11, 10}, {7, 0, 2, 7, 10, 0, 7, 11, 10, 10, 4, 0}, {7, 8, 2, 7, 11, 8, 11, 10, 8},
+    {9, 8, 6, 7, 9, 6}, {9, 0, 4, 9, 4, 7, 7, 4, 6}, {0, 8, 6, 0, 6, 5, 5, 6, 7}, {5, 4, 7, 4, 6, 7},
+    {6, 7, 9, 6, 9, 8, 4, 1, 10}, {9, 6, 7, 9, 1, 6, 9, 0, 1, 1, 10, 6}, {1, 10, 4, 0, 8, 5, 5, 8, 6, 5, 6, 7},
+    {10, 5, 1, 10, 6, 5, 6, 7, 5}, {9, 8, 6, 9, 6, 7, 11, 1, 5}, {11, 1, 5, 9, 0, 7, 7, 0, 4, 7, 4, 6},
+    {8, 1, 0, 8, 7, 1, 8, 6, 7, 11, 1, 7}, {1, 7, 11, 1, 4, 7, 4, 6, 7}, {9, 8, 7, 8, 6, 7, 11, 4, 5, 11, 10, 4},
+    {7, 0, 6, 7, 9, 0, 6, 0, 10, 5, 11, 0, 10, 0, 11}, {10, 0, 11, 10, 4, 0, 11, 0, 7, 8, 6, 0, 7, 0, 6},
+    {10, 7, 11, 6, 7, 10}, {6, 10, 3}, {4, 8, 0, 10, 3, 6}, {0, 9, 5, 10, 3, 6}, {8, 9, 5, 8, 5, 4, 10, 3, 6},
+    {6, 4, 1, 3, 6, 1}, {6, 8, 0, 6, 0, 3, 3, 0, 1}, {1, 3, 6, 1, 6, 4, 0, 9, 5},
+    {5, 1, 3, 5, 3, 8, 5, 8, 9, 8, 3, 6}, {11, 1, 5, 3, 6, 10}, {5, 11, 1, 4, 8, 0, 3, 6, 10},
+    {1, 0, 9, 1, 9, 11, 3, 6, 10}, {3, 6, 10, 1, 4, 11, 11, 4, 8, 11, 8, 9}, {11, 3, 6, 11, 6, 5, 5, 6, 4},
+    {11, 3, 6, 5, 11, 6, 5, 6, 8, 5, 8, 0}, {0, 6, 4, 0, 11, 6, 0, 9, 11, 3, 6, 11}, {6, 11, 3, 6, 8, 11, 8, 9, 11},
+    {3, 2, 8, 10, 3, 8}, {4, 10, 3, 4, 3, 0, 0, 3, 2}, {8, 10, 3, 8, 3, 2, 9, 5, 0},
+    {9, 3, 2, 9, 4, 3, 9, 5, 4, 10, 3, 4}, {8, 4, 1, 8, 1, 2, 2, 1, 3}, {0, 1, 2, 2, 1, 3},
+    {5, 0, 9, 1, 2, 4, 1, 3, 2, 2, 8, 4}, {5, 2, 9, 5, 1, 2, 1, 3, 2}, {3, 2, 8, 3, 8, 10, 1, 5, 11},
+    {5, 11, 1, 4, 10, 0, 0, 10, 3, 0, 3, 2}, {2, 8, 10, 2, 10, 3, 0, 9, 1, 1, 9, 11},
+    {11, 4, 9, 11, 1, 4, 9, 4, 2, 10, 3, 4, 2, 4, 3}, {8, 4, 5, 8, 5, 3, 8, 3, 2, 3, 5, 11},
+    {11, 0, 5, 11, 3, 0, 3, 2, 0}, {2, 4, 3, 2, 8, 4, 3, 4, 11, 0, 9, 4, 11, 4, 9}, {11, 2, 9, 3, 2, 11},
+    {2, 7, 9, 6, 10, 3}, {0, 4, 8, 2, 7, 9, 10, 3, 6}, {7, 5, 0, 7, 0, 2, 6, 10, 3},
+    {10, 3, 6, 8, 2, 4, 4, 2, 7, 4, 7, 5}, {6, 4, 1, 6, 1, 3, 7, 9, 2}, {9, 2, 7, 0, 3, 8, 0, 1, 3, 3, 6, 8},
+    {4, 1, 3, 4, 3, 6, 5, 0, 7, 7, 0, 2}, {3, 8, 1, 3, 6, 8, 1, 8, 5, 2, 7, 8, 5, 8, 7},
+    {9, 2, 7, 11, 1, 5, 6, 10, 3}, {3, 6, 10, 5, 11, 1, 0, 4, 8, 2, 7, 9}, {6, 10, 3, 7, 11, 2, 2, 11, 1, 2, 1, 0},
+    {4, 8, 2, 4, 2, 7, 4, 7, 1, 11, 1, 7, 10, 3, 6}, {9, 2, 7, 11, 3, 5, 5, 3, 6, 5, 6, 4},
+    {5, 11, 3, 5, 3, 6, 5, 6, 0, 8, 0, 6, 9, 2, 7}, {2, 11, 0, 2, 7, 11, 0, 11, 4, 3, 6, 11, 4, 11, 6},
+    {6, 11, 3, 6, 8, 11, 7, 11, 2, 2, 11, 8}, {3, 7, 9, 3, 9, 10, 10, 9, 8}, {4, 10, 3, 0, 4, 3, 0, 3, 7, 0, 7, 9},
+    {0, 8, 10, 0, 10, 7, 0, 7, 5, 7, 10, 3}, {3, 4, 10, 3, 7, 4, 7, 5, 4}, {7, 9, 8, 7, 8, 1, 7, 1, 3, 4, 1, 8},
+    {9, 3, 7, 9, 0, 3, 0, 1, 3}, {5, 8, 7, 5, 0, 8, 7, 8, 3, 4, 1, 8, 3, 8, 1}, {5, 3, 7, 1, 3, 5},
+    {5, 11, 1, 9, 10, 7, 9, 8, 10, 10, 3, 7}, {0, 4, 10, 0, 10, 3, 0, 3, 9, 7, 9, 3, 5, 11, 1},
+    {10, 7, 8, 10, 3, 7, 8, 7, 0, 11, 1, 7, 0, 7, 1}, {3, 4, 10, 3, 7, 4, 1, 4, 11, 11, 4, 7},
+    {5, 3, 4, 5, 11, 3, 4, 3, 8, 7, 9, 3, 8, 3, 9}, {11, 0, 5, 11, 3, 0, 9, 0, 7, 7, 0, 3}, {0, 8, 4, 7, 11, 3},
+    {11, 3, 7}, {11, 7, 3}, {0, 4, 8, 7, 3, 11}, {9, 5, 0, 7, 3, 11}, {5, 4, 8, 5, 8, 9, 7, 3, 11},
+    {1, 10, 4, 11, 7, 3}, {10, 8, 0, 10, 0, 1, 11, 7, 3}, {0, 9, 5, 1, 10, 4, 7, 3, 11},
+    {7, 3, 11, 5, 1, 9, 9, 1, 10, 9, 10, 8}, {5, 7, 3, 1, 5, 3}, {5, 7, 3, 5, 3, 1, 4, 8, 0},
+    {9, 7, 3, 9, 3, 0, 0, 3, 1}, {7, 8, 9, 7, 1, 8, 7, 3, 1, 4, 8, 1}, {3, 10, 4, 3, 4, 7, 7, 4, 5},
+    {0, 10, 8, 0, 7, 10, 0, 5, 7, 7, 3, 10}, {4, 3, 10, 0, 3, 4, 0, 7, 3, 0, 9, 7}, {3, 9, 7, 3, 10, 9, 10, 8, 9},
+    {7, 3, 11, 2, 8, 6}, {2, 0, 4, 2, 4, 6, 3, 11, 7}, {5, 0, 9, 7, 3, 11, 8, 6, 2},
+    {11, 7, 3, 5, 6, 9, 5, 4, 6, 6, 2, 9}, {4, 1, 10, 6, 2, 8, 11, 7, 3}, {7, 3, 11, 2, 1, 6, 2, 0, 1, 1, 10, 6},
+    {0, 9, 5, 2, 8, 6, 1, 10, 4, 7, 3, 11}, {9, 5, 1, 9, 1, 10, 9, 10, 2, 6, 2, 10, 7, 3, 11},
+    {3, 1, 5, 3, 5, 7, 2, 8, 6}, {5, 7, 1, 7, 3, 1, 4, 2, 0, 4, 6, 2}, {8, 6, 2, 9, 7, 0, 0, 7, 3, 0, 3, 1},
+    {6, 9, 4, 6, 2, 9, 4, 9, 1, 7, 3, 9, 1, 9, 3}, {8, 6, 2, 4, 7, 10, 4, 5, 7, 7, 3, 10},
+    {7, 10, 5, 7, 3, 10, 5, 10, 0, 6, 2, 10, 0, 10, 2}, {0, 9, 7, 0, 7, 3, 0, 3, 4, 10, 4, 3, 8, 6, 2},
+    {3, 9, 7, 3, 10, 9, 2, 9, 6, 6, 9, 10}, {11, 9, 2, 3, 11, 2}, {2, 3, 11, 2, 11, 9, 0, 4, 8},
+    {11, 5, 0, 11, 0, 3, 3, 0, 2}, {8, 5, 4, 8, 3, 5, 8, 2, 3, 3, 11, 5}, {11, 9, 2, 11, 2, 3, 10, 4, 1},
+    {0, 1, 8, 1, 10, 8, 2, 11, 9, 2, 3, 11}, {4, 1, 10, 0, 3, 5, 0, 2, 3, 3, 11, 5},
+    {3, 5, 2, 3, 11, 5, 2, 5, 8, 1, 10, 5, 8, 5, 10}, {5, 9, 2, 5, 2, 1, 1, 2, 3},
+    {4, 8, 0, 5, 9, 1, 1, 9, 2, 1, 2, 3}, {0, 2, 1, 2, 3, 1}, {8, 1, 4, 8, 2, 1, 2, 3, 1},
+    {9, 2, 3, 9, 3, 4, 9, 4, 5, 10, 4, 3}, {8, 5, 10, 8, 0, 5, 10, 5, 3, 9, 2, 5, 3, 5, 2},
+    {4, 3, 10, 4, 0, 3, 0, 2, 3}, {3, 8, 2, 10, 8, 3}, {6, 3, 11, 6, 11, 8, 8, 11, 9},
+    {0, 4, 6, 0, 6, 11, 0, 11, 9, 3, 11, 6}, {11, 6, 3, 5, 6, 11, 5, 8, 6, 5, 0, 8}, {11, 6, 3, 11, 5, 6, 5, 4, 6},
+    {1, 10, 4, 11, 8, 3, 11, 9, 8, 8, 6, 3}, {1, 6, 0, 1, 10, 6, 0, 6, 9, 3, 11, 6, 9, 6, 11},
+    {5, 0, 8, 5, 8, 6, 5, 6, 11, 3, 11, 6, 1, 10, 4}, {10, 5, 1, 10, 6, 5, 11, 5, 3, 3, 5, 6},
+    {5, 3, 1, 5, 8, 3, 5, 9, 8, 8, 6, 3}, {1, 9, 3, 1, 5, 9, 3, 9, 6, 0, 4, 9, 6, 9, 4}, {6, 0, 8, 6, 3, 0, 3, 1, 0},
+    {6, 1, 4, 3, 1, 6}, {8, 3, 9, 8, 6, 3, 9, 3, 5, 10, 4, 3, 5, 3, 4}, {0, 5, 9, 10, 6, 3},
+    {6, 0, 8, 6, 3, 0, 4, 0, 10, 10, 0, 3}, {6, 3, 10}, {10, 11, 7, 6, 10, 7}, {10, 11, 7, 10, 7, 6, 8, 0, 4},
+    {7, 6, 10, 7, 10, 11, 5, 0, 9}, {11, 7, 6, 11, 6, 10, 9, 5, 8, 8, 5, 4}, {1, 11, 7, 1, 7, 4, 4, 7, 6},
+    {8, 0, 1, 8, 1, 7, 8, 7, 6, 11, 7, 1}, {9, 5, 0, 7, 4, 11, 7, 6, 4, 4, 1, 11},
+    {9, 1, 8, 9, 5, 1, 8, 1, 6, 11, 7, 1, 6, 1, 7}, {10, 1, 5, 10, 5, 6, 6, 5, 7},
+    {0, 4, 8, 5, 6, 1, 5, 7, 6, 6, 10, 1}, {9, 7, 6, 9, 6, 1, 9, 1, 0, 1, 6, 10},
+    {6, 1, 7, 6, 10, 1, 7, 1, 9, 4, 8, 1, 9, 1, 8}, {5, 7, 4, 4, 7, 6}, {0, 6, 8, 0, 5, 6, 5, 7, 6},
+    {9, 4, 0, 9, 7, 4, 7, 6, 4}, {9, 6, 8, 7, 6, 9}, {7, 2, 8, 7, 8, 11, 11, 8, 10},
+    {7, 2, 0, 7, 0, 10, 7, 10, 11, 10, 0, 4}, {0, 9, 5, 8, 11, 2, 8, 10, 11, 11, 7, 2},
+    {11, 2, 10, 11, 7, 2, 10, 2, 4, 9, 5, 2, 4, 2, 5}, {1, 11, 7, 4, 1, 7, 4, 7, 2, 4, 2, 8},
+    {7, 1, 11, 7, 2, 1, 2, 0, 1}, {4, 1, 11, 4, 11, 7, 4, 7, 8, 2, 8, 7, 0, 9, 5},
+    {7, 1, 11, 7, 2, 1, 5, 1, 9, 9, 1, 2}, {1, 5, 7, 1, 7, 8, 1, 8, 10, 2, 8, 7},
+    {0, 10, 2, 0, 4, 10, 2, 10, 7, 1, 5, 10, 7, 10, 5}, {0, 7, 1, 0, 9, 7, 1, 7, 10, 2, 8, 7, 10, 7, 8},
+    {9, 7, 2, 1, 4, 10}, {8, 7, 2, 8, 4, 7, 4, 5, 7}, {0, 7, 2, 5, 7, 0}, {8, 7, 2, 8, 4, 7, 9, 7, 0, 0, 7, 4},
+    {9, 7, 2}, {2, 6, 10, 2, 10, 9, 9, 10, 11}, {0, 4, 8, 2, 6, 9, 9, 6, 10, 9, 10, 11},
+    {5, 10, 11, 5, 2, 10, 5, 0, 2, 6, 10, 2}, {4, 2, 5, 4, 8, 2, 5, 2, 11, 6, 10, 2, 11, 2, 10},
+    {1, 11, 9, 1, 9, 6, 1, 6, 4, 6, 9, 2}, {9, 6, 11, 9, 2, 6, 11, 6, 1, 8, 0, 6, 1, 6, 0},
+    {4, 11, 6, 4, 1, 11, 6, 11, 2, 5, 0, 11, 2, 11, 0}, {5, 1, 11, 8, 2, 6}, {2, 6, 10, 9, 2, 10, 9, 10, 1, 9, 1, 5},
+    {9, 2, 6, 9, 6, 10, 9, 10, 5, 1, 5, 10, 0, 4, 8}, {10, 2, 6, 10, 1, 2, 1, 0, 2},
+    {10, 2, 6, 10, 1, 2, 8, 2, 4, 4, 2, 1}, {2, 5, 9, 2, 6, 5, 6, 4, 5}, {2, 5, 9, 2, 6, 5, 0, 5, 8, 8, 5, 6},
+    {2, 4, 0, 6, 4, 2}, {2, 6, 8}, {9, 8, 11, 11, 8, 10}, {4, 9, 0, 4, 10, 9, 10, 11, 9},
+    {0, 11, 5, 0, 8, 11, 8, 10, 11}, {4, 11, 5, 10, 11, 4}, {1, 8, 4, 1, 11, 8, 11, 9, 8}, {9, 1, 11, 0, 1, 9},
+    {1, 8, 4, 1, 11, 8, 0, 8, 5, 5, 8, 11}, {5, 1, 11}, {5, 10, 1, 5, 9, 10, 9, 8, 10},
+    {4, 9, 0, 4, 10, 9, 5, 9, 1, 1, 9, 10}, {0, 10, 1, 8, 10, 0}, {4, 10, 1}, {5, 8, 4, 9, 8, 5}, {0, 5, 9},
+    {0, 8, 4}, {},
+};
+
+// The cube edges of triangle t of `pattern` in VTK's table.
+std::vector<std::array<int, 3>> vtk_triangles(int pattern) {
   std::vector<std::array<int, 3>> triangles;
-  std::vector<std::pair<int, int>> todo{{0, n - 1}};
-  while (!todo.empty()) {
-    const auto [i, j] = todo.back();
-    todo.pop_back();
-    if (j - i < 2) continue;
-    const int k = split[at(i, j)];
-    triangles.push_back({loop[static_cast<std::size_t>(i)], loop[static_cast<std::size_t>(k)], loop[static_cast<std::size_t>(j)]});
-    todo.push_back({k, j});
-    todo.push_back({i, k});
-  }
+  const std::int8_t* e = kVtkTriangles[pattern];
+  for (int t = 0; t < kMaxCaseTriangles && e[0] != e[1]; ++t, e += 3)  // a zero-filled rest ends the row
+    triangles.push_back({e[0], e[1], e[2]});
   return triangles;
 }
 
-CubeCase derive_case(int pattern) {
-  const std::vector<Segment> segments = face_segments(pattern);
-  std::array<int, 12> next;
-  next.fill(-1);
-  for (const Segment& s : segments) {
-    if (next[static_cast<std::size_t>(s.from)] != -1)
-      throw std::logic_error("marching cubes table: two segments leave edge " + std::to_string(s.from));
-    next[static_cast<std::size_t>(s.from)] = s.to;
+// VTK's triangles of `pattern`, checked against what the watertightness argument needs (see the
+// header): (1) every triangle edge that bounds the case's surface is a segment of the face contours
+// derived here, in the same direction, and every segment is such an edge once (so neighbouring cubes
+// meet along the same segments and the orientation is from inside to outside); (2) no edge shared
+// by two triangles joins two vertices of one face (it would lie in that face, where the neighbour
+// cube could use it too). VTK's table passes both for all 256 cases; a failure is a broken table.
+CubeCase checked_case(int pattern) {
+  const std::vector<std::array<int, 3>> triangles = vtk_triangles(pattern);
+  if (static_cast<int>(triangles.size()) > kMaxCaseTriangles) throw std::logic_error("marching cubes table: too many triangles");
+  std::vector<Segment> segments = face_segments(pattern);
+  std::vector<std::pair<int, int>> directed;
+  for (const auto& t : triangles)
+    for (int k = 0; k < 3; ++k) directed.emplace_back(t[static_cast<std::size_t>(k)], t[static_cast<std::size_t>((k + 1) % 3)]);
+  auto count = [&](int a, int b) { return std::count(directed.begin(), directed.end(), std::pair<int, int>{a, b}); };
+  std::size_t boundary = 0;
+  for (const auto& [a, b] : directed) {
+    if (count(b, a) == 1) {
+      if (share_face(a, b) && a < b)
+        throw std::logic_error("marching cubes table: case " + std::to_string(pattern) + " has a diagonal inside a face");
+      continue;
+    }
+    ++boundary;
+    const bool is_segment = std::any_of(segments.begin(), segments.end(), [&](const Segment& s) { return s.from == a && s.to == b; });
+    if (!is_segment || count(a, b) != 1)
+      throw std::logic_error("marching cubes table: case " + std::to_string(pattern) + " does not follow its face contours");
   }
+  if (boundary != segments.size())
+    throw std::logic_error("marching cubes table: case " + std::to_string(pattern) + " misses a face contour");
   CubeCase result;
-  std::array<bool, 12> is_used{};
-  for (int start = 0; start < 12; ++start) {
-    if (next[static_cast<std::size_t>(start)] < 0 || is_used[static_cast<std::size_t>(start)]) continue;
-    std::vector<int> loop;
-    for (int e = start; !is_used[static_cast<std::size_t>(e)]; e = next[static_cast<std::size_t>(e)]) {
-      if (e < 0) throw std::logic_error("marching cubes table: an open contour");
-      is_used[static_cast<std::size_t>(e)] = true;
-      loop.push_back(e);
-    }
-    for (const auto& t : fill_loop(loop)) {
-      if (result.n_triangles >= kMaxCaseTriangles) throw std::logic_error("marching cubes table: too many triangles");
-      for (int c = 0; c < 3; ++c)
-        result.edges[static_cast<std::size_t>(3 * result.n_triangles + c)] = static_cast<std::uint8_t>(t[static_cast<std::size_t>(c)]);
-      ++result.n_triangles;
-    }
+  for (const auto& t : triangles) {
+    for (int c = 0; c < 3; ++c)
+      result.edges[static_cast<std::size_t>(3 * result.n_triangles + c)] = static_cast<std::uint8_t>(t[static_cast<std::size_t>(c)]);
+    ++result.n_triangles;
   }
   return result;
 }
@@ -207,7 +266,7 @@ std::array<int, 2> edge_corners(int edge) {
 const std::array<CubeCase, 256>& cube_cases() {
   static const std::array<CubeCase, 256> table = [] {
     std::array<CubeCase, 256> cases;
-    for (int pattern = 0; pattern < 256; ++pattern) cases[static_cast<std::size_t>(pattern)] = derive_case(pattern);
+    for (int pattern = 0; pattern < 256; ++pattern) cases[static_cast<std::size_t>(pattern)] = checked_case(pattern);
     return cases;
   }();
   return table;

@@ -8,15 +8,17 @@
 //!   along a; q numbers the two other axes (b < c) as q = [coordinate b] + 2 [coordinate c]. So the
 //!   x edges are 0..3 (q = y + 2 z), the y edges 4..7 (q = x + 2 z), the z edges 8..11 (q = x + 2 y).
 //!
-//! The table is derived, not transcribed (marching_cubes_table.cpp): on a face whose inside corners
-//! are diagonal (an ambiguous face), the contour always cuts off the inside corners (they stay
-//! separated), the rule VTK's vtkMarchingCubesTriangleCases follows too. A face's contour then
-//! depends on that face's four corners only, so the two cubes sharing a face agree on it and the
-//! surface has no cracks. Each contour loop on the cube's boundary is filled with a fan of triangles
-//! (no tunnels through the cube), chosen so that no diagonal joins two vertices of one face that the
-//! face's contour does not join (such a diagonal would lie in the face, where the neighbouring cube
-//! could use it as well: an edge with four triangles). Triangles are oriented so that, for a
-//! right-handed index space, their normal (b - a) x (c - a) points from inside to outside.
+//! The triangles are VTK's (vtkMarchingCubesTriangleCases, the table of vtkMarchingCubes and of the
+//! flying-edges filters), so the surface is VTK's surface, not only its vertices. They are checked
+//! when the table is built against a contour derived independently (marching_cubes_table.cpp): on
+//! a face whose inside corners are diagonal (an ambiguous face), the contour cuts off the inside
+//! corners (they stay separated). A face's contour then depends on that face's four corners only,
+//! so the two cubes sharing a face agree on it and the surface has no cracks. Every case's triangles
+//! must bound exactly that contour, in its direction (outward orientation), and no edge between two
+//! of its triangles may join two vertices of one face (such a diagonal would lie in the face, where
+//! the neighbouring cube could use it as well: an edge with four triangles). VTK's table meets both
+//! in all 256 cases. For a right-handed index space the triangles' normal (b - a) x (c - a) points
+//! from inside to outside.
 
 #include <array>
 #include <cstdint>
@@ -31,7 +33,7 @@ struct CubeCase {
   std::array<std::uint8_t, 3 * kMaxCaseTriangles> edges{};
 };
 
-//! The 256 cases, derived on first use (thread-safe, microseconds).
+//! The 256 cases, checked on first use (thread-safe, microseconds).
 const std::array<CubeCase, 256>& cube_cases();
 
 //! The two corners of edge e, lower first.

@@ -1,10 +1,12 @@
 // Marching cubes: the case table, closed manifold surfaces on every cube pattern, adjacent ambiguous
 // cubes and noise, analytic shapes (volume, genus), geometry and orientation, exact iso hits, threads,
-// and VTK's marching cubes on the same data as the reference for vertices and triangle counts.
+// and VTK's marching cubes on the same data as the reference: the same triangles per cube case, and
+// on whole volumes the same surface (symmetric Hausdorff distance) and triangle count.
 #include "libcore/surface/marching_cubes.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -13,7 +15,9 @@
 #include <sstream>
 #include <string>
 
+#include "formats/mesh_io.h"
 #include "libcore/errors.h"
+#include "libcore/surface/hausdorff.h"
 #include "libcore/surface/marching_cubes_table.h"
 #include "libcore/volume/volume.h"
 #include "tests/support/test_support.h"
@@ -478,7 +482,8 @@ void write_points(const std::string& path, const core::SurfaceMesh& mesh) {
 }
 
 // Runs VTK's `filter` ("mc": vtkMarchingCubes, "fe": vtkFlyingEdges3D, "dfe": vtkDiscreteFlyingEdges3D)
-// on the data and prints "TRIANGLES HAUSDORFF" (symmetric, between the two vertex sets).
+// on the data, writes its surface to vtk.ply and prints "TRIANGLES HAUSDORFF" (symmetric, between the
+// two vertex sets).
 std::pair<long, double> vtk_reference(const test::TempDir& dir, const core::GridGeometry& g, const std::string& filter, double iso) {
   std::ostringstream script;
   script.precision(17);
@@ -504,6 +509,10 @@ std::pair<long, double> vtk_reference(const test::TempDir& dir, const core::Grid
          << dir.file("points.f64")
          << "', dtype='<f8').reshape(-1, 3)\n"
             "d1 = cKDTree(theirs).query(ours)[0].max(); d2 = cKDTree(ours).query(theirs)[0].max()\n"
+            "w = vtk.vtkPLYWriter(); w.SetInputData(f.GetOutput()); w.SetFileTypeToBinary()\n"
+            "w.SetFileName('"
+         << dir.file("vtk.ply")
+         << "'); w.Write()\n"
             "print(f.GetOutput().GetNumberOfCells(), max(d1, d2))\n";
   std::string out;
   if (!test::run_python(script.str(), &out)) return {-1, 1e9};
@@ -521,10 +530,76 @@ void compare_with_vtk(const core::DenseVolume& v, const core::SurfaceMesh& mesh,
   write_floats(dir.file("values.f32"), values);
   write_points(dir.file("points.f64"), mesh);
   const auto [triangles, hausdorff] = vtk_reference(dir, v.geometry, filter, iso);
-  std::printf("%s: ours %zu triangles, VTK (%s) %ld; vertex sets %.3g mm apart\n", what.c_str(), mesh.triangles.size(),
-              filter.c_str(), triangles, hausdorff);
+  ASSERT_GE(triangles, 0) << what << ": the VTK script failed";
+  // The surfaces, not only their vertices: the same vertices joined differently are another surface.
+  const core::SurfaceMesh theirs = formats::read_surface(dir.file("vtk.ply"));
+  core::HausdorffOptions options;
+  options.samples = 20 * std::max(mesh.triangles.size(), theirs.triangles.size());
+  const core::HausdorffResult distance = core::hausdorff(mesh, theirs, options);
+  std::printf("%s: ours %zu triangles, VTK (%s) %ld; vertex sets %.3g mm apart, surfaces %.3g mm (symmetric Hausdorff, "
+              "%zu + %zu samples)\n",
+              what.c_str(), mesh.triangles.size(), filter.c_str(), triangles, hausdorff, distance.symmetric.max,
+              distance.samples_a, distance.samples_b);
   EXPECT_LT(hausdorff, 1e-4) << what;
+  EXPECT_LT(distance.symmetric.max, 1e-4) << what;
   EXPECT_NEAR(static_cast<double>(mesh.triangles.size()), static_cast<double>(triangles), 0.01 * static_cast<double>(triangles)) << what;
+}
+
+TEST(MarchingCubesVtk, EveryCubeCaseHasVtksTriangles) {
+  REQUIRE_PYTHON_MODULE("vtk");
+  // vtkMarchingCubes on each of the 256 patterns of one cube at iso 0.5: every vertex at the middle
+  // of its edge, so a triangle is three edge middles; ours must be the same triangles, the same way
+  // round (compared up to the rotation of their corners).
+  const std::string script = R"(
+import numpy as np, vtk
+from vtk.util import numpy_support as ns
+for pattern in range(256):
+    values = np.array([float((pattern >> c) & 1) for c in range(8)], np.float32)
+    image = vtk.vtkImageData(); image.SetDimensions(2, 2, 2)
+    image.GetPointData().SetScalars(ns.numpy_to_vtk(values, deep=1))
+    f = vtk.vtkMarchingCubes(); f.SetInputData(image); f.SetValue(0, 0.5); f.ComputeNormalsOff(); f.Update()
+    out = f.GetOutput(); triangles = []
+    if out.GetNumberOfCells():
+        points = ns.vtk_to_numpy(out.GetPoints().GetData())
+        for t in ns.vtk_to_numpy(out.GetPolys().GetData()).reshape(-1, 4)[:, 1:]:
+            triangles.append(" ".join("%d" % round(2 * x) for v in t for x in points[v]))
+    print(pattern, len(triangles), *triangles)
+)";
+  std::string out;
+  ASSERT_TRUE(test::run_python(script, &out));
+  std::istringstream lines(out);
+  int checked = 0;
+  using Corner = std::array<long, 3>;
+  using Triangle = std::array<Corner, 3>;
+  auto canonical = [](Triangle t) {  // the rotation starting at the smallest corner
+    const auto first = std::min_element(t.begin(), t.end()) - t.begin();
+    std::rotate(t.begin(), t.begin() + first, t.end());
+    return t;
+  };
+  for (int pattern, n; lines >> pattern >> n; ++checked) {
+    std::vector<Triangle> theirs(static_cast<std::size_t>(n));
+    for (Triangle& t : theirs) {
+      for (Corner& c : t) lines >> c[0] >> c[1] >> c[2];
+      t = canonical(t);
+    }
+    const core::DenseVolume v = image_volume({2, 2, 2}, [&](int i, int j, int k) { return (pattern >> (i + 2 * j + 4 * k)) & 1; });
+    std::vector<Triangle> ours;
+    if (pattern != 0 && pattern != 255) {
+      const core::SurfaceMesh mesh = core::marching_cubes(v, iso_params(0.5, false));
+      for (const auto& t : mesh.triangles) {
+        Triangle c;
+        for (std::size_t k = 0; k < 3; ++k) {
+          const core::Vec3 p = mesh.points[static_cast<std::size_t>(t[k])];
+          c[k] = {std::lround(2 * p.x), std::lround(2 * p.y), std::lround(2 * p.z)};
+        }
+        ours.push_back(canonical(c));
+      }
+    }
+    std::sort(ours.begin(), ours.end());
+    std::sort(theirs.begin(), theirs.end());
+    EXPECT_EQ(ours, theirs) << "case " << pattern;
+  }
+  EXPECT_EQ(checked, 256);
 }
 
 TEST(MarchingCubesVtk, SmoothFieldMatchesMarchingCubesAndFlyingEdges) {

@@ -128,17 +128,14 @@ ifeq ($(MESHER),surf2tet)
 	@ln -f "$<" "$*/mesh.surf.ply" 2>/dev/null || cp -p "$<" "$*/mesh.surf.ply"
 else ifeq ($(MESHER),vol2tet)
 # vol2tet meshes the tissue's label in the volume when it has one (LABEL_<tissue>), otherwise the
-# 0/255 mask volseg made, as labels (dcm2vol --labels), label 255.
-medmesh_vol2tet_input = $(if $(LABEL_$(call medmesh_tissue,$1)),$(call medmesh_volume,$1),$1/seg.labels.vdb)
-medmesh_vol2tet_label = $(or $(LABEL_$(call medmesh_tissue,$1)),255)
-
-%/seg.labels.vdb: %/seg.vdb
-	@$(call medmesh_run,dcm2vol,$*,"$(medmesh_bin)dcm2vol" "$<" --labels -o "$@" --json)
+# 0/255 mask volseg made (which vol2tet takes as label 1).
+medmesh_vol2tet_input = $(if $(LABEL_$(call medmesh_tissue,$1)),$(call medmesh_volume,$1),$1/seg.vdb)
+medmesh_vol2tet_label = $(if $(LABEL_$(call medmesh_tissue,$1)),--label $(LABEL_$(call medmesh_tissue,$1)))
 
 %/mesh.node %/mesh.ele %/mesh.face %/mesh.vtk %/mesh.surf.ply : $$(call medmesh_vol2tet_input,$$*)
 	@mkdir -p "$*"
 	@echo "medmesh: vol2tet $(call medmesh_tissue,$*)" >&2
-	@$(call medmesh_run,vol2tet,$*,"$(medmesh_bin)vol2tet" "$<" --label $(call medmesh_vol2tet_label,$*) $(VOL2TET_ARGS) --threads $(THREADS) -o "$*/mesh" --json)
+	@$(call medmesh_run,vol2tet,$*,"$(medmesh_bin)vol2tet" "$<" $(call medmesh_vol2tet_label,$*) $(VOL2TET_ARGS) --threads $(THREADS) -o "$*/mesh" --json)
 else
 $(error medmesh.mk: MESHER is surf2tet or vol2tet, not '$(MESHER)')
 endif
@@ -162,5 +159,5 @@ endif
 	  'ISLANDS=$(ISLANDS)' 'SHRINK=$(SHRINK)' 'GAUSSIAN=$(GAUSSIAN)' 'TETGEN_SWITCHES=$(TETGEN_SWITCHES)' \
 	  || { echo "medmesh: error: step report failed for tissue $(call medmesh_tissue,$*)" >&2; exit 1; }
 
-.PRECIOUS: %/seg.vdb %/seg.labels.vdb %/mc.ply %/dec.ply %/smooth.ply %/mesh.node %/mesh.ele %/mesh.face %/mesh.vtk \
+.PRECIOUS: %/seg.vdb %/mc.ply %/dec.ply %/smooth.ply %/mesh.node %/mesh.ele %/mesh.face %/mesh.vtk \
   %/mesh.surf.ply %/tetquality.json %/hausdorff.json

@@ -7,7 +7,7 @@ import json
 import os
 import sys
 
-STEP_ORDER = ["volseg", "vol2surf", "surfdecimate", "surfsmooth", "dcm2vol", "surf2tet", "vol2tet", "tetquality", "hausdorff"]
+STEP_ORDER = ["volseg", "vol2surf", "surfdecimate", "surfsmooth", "surf2tet", "vol2tet", "tetquality", "hausdorff"]
 
 
 def fmt(x, digits=4):

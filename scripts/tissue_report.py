@@ -12,7 +12,7 @@ import json
 import os
 import sys
 
-STEPS = ["volseg", "vol2surf", "surfdecimate", "surfsmooth", "dcm2vol", "surf2tet", "vol2tet", "tetquality", "hausdorff"]
+STEPS = ["volseg", "vol2surf", "surfdecimate", "surfsmooth", "surf2tet", "vol2tet", "tetquality", "hausdorff"]
 
 
 def load(path):
@@ -63,7 +63,9 @@ def main():
     report["triangles"] = {
         "marching_cubes": steps.get("vol2surf", {}).get("report", {}).get("triangles"),
         "decimated": steps.get("surfdecimate", {}).get("report", {}).get("triangles_out"),
-        "final": steps.get(mesher, {}).get("report", {}).get("facets_in"),
+        # surf2tet: the triangles it was given; vol2tet: those of the surface it made.
+        "final": steps.get(mesher, {}).get("report", {}).get("facets_in",
+                                                              steps.get(mesher, {}).get("report", {}).get("surface_triangles")),
     }
     report["wall_seconds"] = sum(s.get("wall_seconds", 0.0) for s in steps.values())
     report["peak_memory_kb"] = max((s.get("peak_memory_kb", 0) for s in steps.values()), default=0)

@@ -30,3 +30,11 @@ install: build
 
 clean:
 	rm -rf "$(BUILD)" out
+
+# The thesis' reference case on the frog (../shared/data/frog) and its Chapter 5 study.
+.PHONY: frog study
+frog: build
+	$(MAKE) -f scripts/frog.mk MEDMESH_BIN="$(BUILD)/bin" -j "$(JOBS)"
+
+study: build
+	MEDMESH_BIN="$(BUILD)/bin" scripts/study -j "$(JOBS)"

@@ -174,7 +174,7 @@ void run(const core::cli::Args& args, core::cli::Report& report) {
     report.add("removed_triangles", stats.removed_triangles);
     report.add("split_points", stats.split_points);
     report.add("kept_degenerate_triangles", stats.kept_degenerate_triangles);
-    report.add("domain", nlohmann::json{{"lo", stats.domain.lo}, {"hi", stats.domain.hi}});
+    report.add("domain", nlohmann::json{{"lo", stats.domain.first}, {"hi", stats.domain.last}});
   }
   report.add("threads", params.threads);
   report.add("seconds_read", seconds(start, read));

@@ -48,14 +48,14 @@ class Buffer {
 class VoxelSource {
  public:
   virtual ~VoxelSource() = default;
-  virtual void fill(const VoxelBox& box, std::uint8_t* inside, float* values) const = 0;
+  virtual void fill(const IndexBox& box, std::uint8_t* inside, float* values) const = 0;
 };
 
 // What a sweep needs besides the source.
 struct Sweep {
   const VoxelSource* source = nullptr;
   GridGeometry geometry;
-  VoxelBox domain;           // voxels swept, in the volume's index space (may reach -1 and size when padding)
+  IndexBox domain;           // voxels swept, in the volume's index space (may reach -1 and size when padding)
   bool has_values = false;   // interpolate `values`; otherwise the 0/1 indicator of the label
   double iso = 0.5;
   std::array<long long, 3> key_size{};  // lattice keys of voxel centres: extent plus padding
@@ -131,9 +131,9 @@ class SlabSweeper {
     k0_ = k0;
     const int planes = k1 - k0 + 1;
     const std::size_t plane_size = static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_);
-    VoxelBox box = sweep_.domain;
-    box.lo[2] = sweep_.domain.lo[2] + k0;
-    box.hi[2] = sweep_.domain.lo[2] + k1;
+    IndexBox box = sweep_.domain;
+    box.first[2] = sweep_.domain.first[2] + k0;
+    box.last[2] = sweep_.domain.first[2] + k1;
     const bool wants_values = kEmit && sweep_.has_values;
     ws_.inside.reserve(plane_size * static_cast<std::size_t>(planes));
     if (wants_values) ws_.values.reserve(plane_size * static_cast<std::size_t>(planes));
@@ -195,7 +195,7 @@ class SlabSweeper {
     }
     // VTK's interpolation, from the lower voxel: t = (iso - s0) / (s1 - s0).
     const double t = (sweep_.iso - s0) / (s1 - s0);
-    const int gi = sweep_.domain.lo[0] + i, gj = sweep_.domain.lo[1] + j, gk = sweep_.domain.lo[2] + k0_ + kk;
+    const int gi = sweep_.domain.first[0] + i, gj = sweep_.domain.first[1] + j, gk = sweep_.domain.first[2] + k0_ + kk;
     std::array<double, 3> at{double(gi), double(gj), double(gk)};
     const auto id = static_cast<std::uint32_t>(out_->point_base + points_);
     if (s0 == sweep_.iso || s1 == sweep_.iso) {
@@ -352,7 +352,7 @@ double determinant(const GridGeometry& g) {
 SurfaceMesh sweep_volume(const Sweep& sweep, int threads, int slab_layers, MarchingCubesStats* stats,
                          const Progress& progress) {
   SurfaceMesh mesh;
-  const VoxelBox& domain = sweep.domain;
+  const IndexBox& domain = sweep.domain;
   if (domain.is_empty() || domain.size(0) < 2 || domain.size(1) < 2 || domain.size(2) < 2) return mesh;
   const int layers = domain.size(2) - 1;
   // Slabs of about 4 MB of inside flags. The output does not depend on the slab height (vertex and
@@ -476,17 +476,17 @@ void check_params(const ValueFacts& facts, const IsoSurfaceParams& params) {
                    (present.empty() ? std::string("none") : present) + ")");
 }
 
-VoxelBox domain_of(const VoxelBox& bounds, const GridGeometry& g, bool pad) {
-  VoxelBox d;
+IndexBox domain_of(const IndexBox& bounds, const GridGeometry& g, bool pad) {
+  IndexBox d;
   for (std::size_t a = 0; a < 3; ++a) {
     const int lo = pad ? -1 : 0, hi = pad ? g.size[a] : g.size[a] - 1;
-    d.lo[a] = std::max(lo, bounds.lo[a] - 1);
-    d.hi[a] = std::min(hi, bounds.hi[a] + 1);
+    d.first[a] = std::max(lo, bounds.first[a] - 1);
+    d.last[a] = std::min(hi, bounds.last[a] + 1);
   }
   return d;
 }
 
-Sweep make_sweep(const VoxelSource& source, const GridGeometry& g, const VoxelBox& bounds, const IsoSurfaceParams& params,
+Sweep make_sweep(const VoxelSource& source, const GridGeometry& g, const IndexBox& bounds, const IsoSurfaceParams& params,
                  bool has_values) {
   Sweep sweep;
   sweep.source = &source;
@@ -503,16 +503,16 @@ bool is_in_extent(const GridGeometry& g, int i, int j, int k) {
 }
 
 // Padding voxels of a filled box: outside, with the padding value.
-void pad_box(const GridGeometry& g, const VoxelBox& box, std::uint8_t* inside, float* values, float pad_value) {
+void pad_box(const GridGeometry& g, const IndexBox& box, std::uint8_t* inside, float* values, float pad_value) {
   const int nx = box.size(0);
   bool is_inner = true;
-  for (std::size_t a = 0; a < 3; ++a) is_inner = is_inner && box.lo[a] >= 0 && box.hi[a] < g.size[a];
+  for (std::size_t a = 0; a < 3; ++a) is_inner = is_inner && box.first[a] >= 0 && box.last[a] < g.size[a];
   if (is_inner) return;
   std::size_t p = 0;
-  for (int k = box.lo[2]; k <= box.hi[2]; ++k)
-    for (int j = box.lo[1]; j <= box.hi[1]; ++j, p += static_cast<std::size_t>(nx))
+  for (int k = box.first[2]; k <= box.last[2]; ++k)
+    for (int j = box.first[1]; j <= box.last[1]; ++j, p += static_cast<std::size_t>(nx))
       for (int i = 0; i < nx; ++i)
-        if (!is_in_extent(g, box.lo[0] + i, j, k)) {
+        if (!is_in_extent(g, box.first[0] + i, j, k)) {
           inside[p + static_cast<std::size_t>(i)] = 0;
           if (values) values[p + static_cast<std::size_t>(i)] = pad_value;
         }
@@ -523,7 +523,7 @@ class VolumeSource final : public VoxelSource {
   VolumeSource(const Volume& volume, const IsoSurfaceParams& params, float pad_value)
       : volume_(volume), params_(params), pad_value_(pad_value) {}
 
-  void fill(const VoxelBox& box, std::uint8_t* inside, float* values) const override {
+  void fill(const IndexBox& box, std::uint8_t* inside, float* values) const override {
     read_box(volume_, box, params_.selection(), inside, values);
     pad_box(volume_.geometry(), box, inside, values, pad_value_);
   }
@@ -539,14 +539,14 @@ class DenseSource final : public VoxelSource {
   DenseSource(const DenseVolume& volume, const IsoSurfaceParams& params, float pad_value)
       : volume_(volume), params_(params), pad_value_(pad_value) {}
 
-  void fill(const VoxelBox& box, std::uint8_t* inside, float* values) const override {
+  void fill(const IndexBox& box, std::uint8_t* inside, float* values) const override {
     const GridGeometry& g = volume_.geometry;
     const bool is_image = volume_.kind == VolumeKind::image;
     const VoxelSelection selection = params_.selection();
     std::size_t p = 0;
-    for (int k = box.lo[2]; k <= box.hi[2]; ++k)
-      for (int j = box.lo[1]; j <= box.hi[1]; ++j)
-        for (int i = box.lo[0]; i <= box.hi[0]; ++i, ++p) {
+    for (int k = box.first[2]; k <= box.last[2]; ++k)
+      for (int j = box.first[1]; j <= box.last[1]; ++j)
+        for (int i = box.first[0]; i <= box.last[0]; ++i, ++p) {
           if (!is_in_extent(g, i, j, k)) {
             inside[p] = 0;
             if (values) values[p] = pad_value_;
@@ -597,7 +597,7 @@ SurfaceMesh marching_cubes(const Volume& volume, const IsoSurfaceParams& params,
     facts.max = range.max;
   }
   check_params(facts, params);
-  const VoxelBox bounds = selected_bounds(volume, params.selection(), params.threads);
+  const IndexBox bounds = selected_bounds(volume, params.selection(), params.threads);
   if (bounds.is_empty()) {
     if (params.label) {
       facts.labels = volume.label_counts();
@@ -620,7 +620,7 @@ SurfaceMesh marching_cubes(const DenseVolume& volume, const IsoSurfaceParams& pa
     throw InputError("volume holds " + std::to_string(count) + " values, its size needs " + std::to_string(g.voxel_count()));
   ValueFacts facts;
   facts.is_labels = !is_image;
-  VoxelBox bounds;
+  IndexBox bounds;
   const VoxelSelection selection = params.selection();
   bool is_first = true;
   std::size_t q = 0;
@@ -632,9 +632,9 @@ SurfaceMesh marching_cubes(const DenseVolume& volume, const IsoSurfaceParams& pa
         facts.max = is_first ? v : std::max(facts.max, v);
         is_first = false;
         if (selection.contains(v)) {
-          if (bounds.is_empty()) bounds = VoxelBox{{i, j, k}, {i, j, k}};
-          bounds.lo = {std::min(bounds.lo[0], i), std::min(bounds.lo[1], j), std::min(bounds.lo[2], k)};
-          bounds.hi = {std::max(bounds.hi[0], i), std::max(bounds.hi[1], j), std::max(bounds.hi[2], k)};
+          if (bounds.is_empty()) bounds = IndexBox{{i, j, k}, {i, j, k}};
+          bounds.first = {std::min(bounds.first[0], i), std::min(bounds.first[1], j), std::min(bounds.first[2], k)};
+          bounds.last = {std::max(bounds.last[0], i), std::max(bounds.last[1], j), std::max(bounds.last[2], k)};
         }
       }
   check_params(facts, params);

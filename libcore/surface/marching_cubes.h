@@ -58,7 +58,7 @@ struct IsoSurfaceParams {
 };
 
 struct MarchingCubesStats {
-  VoxelBox domain;                          //!< the voxels swept (padding included), empty when none
+  IndexBox domain;                          //!< the voxels swept (padding included), empty when none
   std::size_t merged_vertices = 0;          //!< vertices at a voxel centre whose value is iso, merged away or
                                             //!< removed with a surface that shrank to that point
   std::size_t removed_triangles = 0;        //!< zero-area triangles removed with them

@@ -15,67 +15,55 @@ namespace core {
 
 namespace {
 
-VoxelBox extent_of(const GridGeometry& g) { return {{0, 0, 0}, {g.size[0] - 1, g.size[1] - 1, g.size[2] - 1}}; }
-
-void grow(VoxelBox& box, const VoxelBox& other) {
+void grow(IndexBox& box, const IndexBox& other) {
   if (other.is_empty()) return;
   if (box.is_empty()) {
     box = other;
     return;
   }
   for (std::size_t a = 0; a < 3; ++a) {
-    box.lo[a] = std::min(box.lo[a], other.lo[a]);
-    box.hi[a] = std::max(box.hi[a], other.hi[a]);
+    box.first[a] = std::min(box.first[a], other.first[a]);
+    box.last[a] = std::max(box.last[a], other.last[a]);
   }
-}
-
-VoxelBox intersect(const VoxelBox& a, const VoxelBox& b) {
-  VoxelBox r;
-  for (std::size_t i = 0; i < 3; ++i) {
-    r.lo[i] = std::max(a.lo[i], b.lo[i]);
-    r.hi[i] = std::min(a.hi[i], b.hi[i]);
-  }
-  return r.is_empty() ? VoxelBox{} : r;
 }
 
 // The box of the selected voxels of one leaf (8^3 values, z fastest), in leaf-local coordinates.
 template <class T, class Select>
-VoxelBox leaf_bounds(const T* values, Select&& is_selected) {
-  VoxelBox box;
+IndexBox leaf_bounds(const T* values, Select&& is_selected) {
+  IndexBox box;
   for (int n = 0; n < 512; ++n) {
     if (!is_selected(values[n])) continue;
     const int x = n >> 6, y = (n >> 3) & 7, z = n & 7;
-    grow(box, VoxelBox{{x, y, z}, {x, y, z}});
+    grow(box, IndexBox{{x, y, z}, {x, y, z}});
   }
   return box;
 }
 
 template <class GridT, class Select>
-VoxelBox bounds_of(const GridT& grid, const GridGeometry& geometry, Select is_selected, int threads) {
+IndexBox bounds_of(const GridT& grid, const GridGeometry& geometry, Select is_selected, int threads) {
   using LeafT = typename GridT::TreeType::LeafNodeType;
-  const VoxelBox extent = extent_of(geometry);
   std::vector<const LeafT*> leaves;
   grid.tree().getNodes(leaves);
 
   // Leaves in chunks handed out dynamically; per-thread boxes merged at the end (a union does not
   // depend on the order).
   const int workers = std::max(1, std::min(threads, static_cast<int>(leaves.size() / 256) + 1));
-  std::vector<VoxelBox> found(static_cast<std::size_t>(workers));
+  std::vector<IndexBox> found(static_cast<std::size_t>(workers));
   std::atomic<std::size_t> next{0};
   auto work = [&](int worker) {
-    VoxelBox& box = found[static_cast<std::size_t>(worker)];
+    IndexBox& box = found[static_cast<std::size_t>(worker)];
     constexpr std::size_t chunk = 64;
     for (std::size_t begin = next.fetch_add(chunk); begin < leaves.size(); begin = next.fetch_add(chunk)) {
       for (std::size_t n = begin; n < std::min(leaves.size(), begin + chunk); ++n) {
         const LeafT& leaf = *leaves[n];
-        VoxelBox local = leaf_bounds(leaf.buffer().data(), is_selected);
+        IndexBox local = leaf_bounds(leaf.buffer().data(), is_selected);
         if (local.is_empty()) continue;
         const openvdb::Coord origin = leaf.origin();
         for (std::size_t a = 0; a < 3; ++a) {
-          local.lo[a] += origin[static_cast<int>(a)];
-          local.hi[a] += origin[static_cast<int>(a)];
+          local.first[a] += origin[static_cast<int>(a)];
+          local.last[a] += origin[static_cast<int>(a)];
         }
-        grow(box, intersect(local, extent));
+        grow(box, local.clipped(geometry));
       }
     }
   };
@@ -84,7 +72,7 @@ VoxelBox bounds_of(const GridT& grid, const GridGeometry& geometry, Select is_se
   work(0);
   for (auto& t : pool) t.join();
 
-  VoxelBox box;
+  IndexBox box;
   for (const auto& b : found) grow(box, b);
   // Tiles (constant blocks above the leaf level), active or not.
   auto tile = grid.tree().cbeginValueAll();
@@ -93,32 +81,32 @@ VoxelBox bounds_of(const GridT& grid, const GridGeometry& geometry, Select is_se
     if (!is_selected(*tile)) continue;
     openvdb::CoordBBox bbox;
     tile.getBoundingBox(bbox);
-    grow(box, intersect({{bbox.min().x(), bbox.min().y(), bbox.min().z()}, {bbox.max().x(), bbox.max().y(), bbox.max().z()}},
-                        extent));
+    grow(box, IndexBox{{bbox.min().x(), bbox.min().y(), bbox.min().z()}, {bbox.max().x(), bbox.max().y(), bbox.max().z()}}
+                  .clipped(geometry));
   }
   return box;
 }
 
 // Leaf blocks are 8^3, stored z fastest: offset = x << 6 | y << 3 | z.
 template <class GridT, class Select>
-void read_blocks(const GridT& grid, const VoxelBox& box, Select is_selected, std::uint8_t* inside, float* values) {
+void read_blocks(const GridT& grid, const IndexBox& box, Select is_selected, std::uint8_t* inside, float* values) {
   using ValueT = typename GridT::ValueType;
   const std::size_t nx = static_cast<std::size_t>(box.size(0)), ny = static_cast<std::size_t>(box.size(1));
   const ValueT background = grid.background();
   std::memset(inside, is_selected(background) ? 1 : 0, box.voxel_count());
   if (values) std::fill(values, values + box.voxel_count(), static_cast<float>(background));
   auto at = [&](int i, int j, int k) {
-    return (static_cast<std::size_t>(k - box.lo[2]) * ny + static_cast<std::size_t>(j - box.lo[1])) * nx +
-           static_cast<std::size_t>(i - box.lo[0]);
+    return (static_cast<std::size_t>(k - box.first[2]) * ny + static_cast<std::size_t>(j - box.first[1])) * nx +
+           static_cast<std::size_t>(i - box.first[0]);
   };
   auto floor8 = [](int v) { return v & ~7; };
   auto accessor = grid.getConstAccessor();
-  for (int bz = floor8(box.lo[2]); bz <= box.hi[2]; bz += 8) {
-    const int z0 = std::max(bz, box.lo[2]), z1 = std::min(bz + 7, box.hi[2]);
-    for (int by = floor8(box.lo[1]); by <= box.hi[1]; by += 8) {
-      const int y0 = std::max(by, box.lo[1]), y1 = std::min(by + 7, box.hi[1]);
-      for (int bx = floor8(box.lo[0]); bx <= box.hi[0]; bx += 8) {
-        const int x0 = std::max(bx, box.lo[0]), x1 = std::min(bx + 7, box.hi[0]);
+  for (int bz = floor8(box.first[2]); bz <= box.last[2]; bz += 8) {
+    const int z0 = std::max(bz, box.first[2]), z1 = std::min(bz + 7, box.last[2]);
+    for (int by = floor8(box.first[1]); by <= box.last[1]; by += 8) {
+      const int y0 = std::max(by, box.first[1]), y1 = std::min(by + 7, box.last[1]);
+      for (int bx = floor8(box.first[0]); bx <= box.last[0]; bx += 8) {
+        const int x0 = std::max(bx, box.first[0]), x1 = std::min(bx + 7, box.last[0]);
         const openvdb::Coord origin(bx, by, bz);
         if (const auto* leaf = accessor.probeConstLeaf(origin)) {
           const ValueT* data = leaf->buffer().data();
@@ -150,9 +138,9 @@ void read_blocks(const GridT& grid, const VoxelBox& box, Select is_selected, std
 
 }  // namespace
 
-VoxelBox selected_bounds(const Volume& volume, const VoxelSelection& selection, int threads) {
+IndexBox selected_bounds(const Volume& volume, const VoxelSelection& selection, int threads) {
   const GridGeometry& geometry = volume.geometry();
-  const VoxelBox extent = extent_of(geometry);
+  const IndexBox extent = extent_box(geometry);
   if (extent.is_empty()) return {};
   if (selection.contains(0.0)) return extent;
   const auto grid = VdbAccess::grid(volume);
@@ -169,7 +157,7 @@ VoxelBox selected_bounds(const Volume& volume, const VoxelSelection& selection, 
   return bounds_of(*image, geometry, [selection](float v) { return selection.contains(static_cast<double>(v)); }, threads);
 }
 
-void read_box(const Volume& volume, const VoxelBox& box, const VoxelSelection& selection, std::uint8_t* inside,
+void read_box(const Volume& volume, const IndexBox& box, const VoxelSelection& selection, std::uint8_t* inside,
               float* values) {
   if (box.is_empty()) return;
   const auto grid = VdbAccess::grid(volume);
@@ -188,17 +176,17 @@ void read_box(const Volume& volume, const VoxelBox& box, const VoxelSelection& s
   }
   // Voxels outside the extent are 0, whatever a foreign file may store there.
   const GridGeometry& g = volume.geometry();
-  const VoxelBox extent = extent_of(g);
-  if (intersect(box, extent) == box) return;
+  if (box.clipped(g) == box) return;
+  const IndexBox extent = extent_box(g);
   const std::uint8_t outside_flag = selection.contains(0.0) ? 1 : 0;
   const std::size_t nx = static_cast<std::size_t>(box.size(0));
   std::size_t p = 0;
-  for (int k = box.lo[2]; k <= box.hi[2]; ++k)
-    for (int j = box.lo[1]; j <= box.hi[1]; ++j, p += nx) {
-      const bool is_outside = k < 0 || k > extent.hi[2] || j < 0 || j > extent.hi[1];
-      for (int i = box.lo[0]; i <= box.hi[0]; ++i) {
-        if (!is_outside && i >= 0 && i <= extent.hi[0]) continue;
-        const std::size_t q = p + static_cast<std::size_t>(i - box.lo[0]);
+  for (int k = box.first[2]; k <= box.last[2]; ++k)
+    for (int j = box.first[1]; j <= box.last[1]; ++j, p += nx) {
+      const bool is_outside = k < 0 || k > extent.last[2] || j < 0 || j > extent.last[1];
+      for (int i = box.first[0]; i <= box.last[0]; ++i) {
+        if (!is_outside && i >= 0 && i <= extent.last[0]) continue;
+        const std::size_t q = p + static_cast<std::size_t>(i - box.first[0]);
         inside[q] = outside_flag;
         if (values) values[q] = 0.0f;
       }

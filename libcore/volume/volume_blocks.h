@@ -3,29 +3,19 @@
 //! (marching cubes): the bounds of the voxels a predicate selects, and a box classified by it.
 //!
 //! A voxel's value is what the grid stores for it, as Volume::value() gives it: 0 where nothing is
-//! stored. Everything here reads the grid only, so it may run on several threads at once.
+//! stored. Everything here reads the grid only, so it may run on several threads at once. Boxes are
+//! dense_block.h's IndexBox; unlike its blocks (a copy of the values, through OpenVDB's copyToDense),
+//! read_box classifies the voxels as it reads them, leaf by leaf, and copies values only when asked.
 
 #include <array>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
 
+#include "libcore/volume/dense_block.h"
 #include "libcore/volume/volume.h"
 
 namespace core {
-
-//! Voxel indices lo..hi on each axis, both ends included; empty when hi < lo on some axis.
-struct VoxelBox {
-  std::array<int, 3> lo{0, 0, 0};
-  std::array<int, 3> hi{-1, -1, -1};
-
-  bool is_empty() const { return hi[0] < lo[0] || hi[1] < lo[1] || hi[2] < lo[2]; }
-  int size(int axis) const { return is_empty() ? 0 : hi[static_cast<std::size_t>(axis)] - lo[static_cast<std::size_t>(axis)] + 1; }
-  std::size_t voxel_count() const {
-    return static_cast<std::size_t>(size(0)) * static_cast<std::size_t>(size(1)) * static_cast<std::size_t>(size(2));
-  }
-  bool operator==(const VoxelBox& other) const { return lo == other.lo && hi == other.hi; }
-};
 
 //! The voxels a surface encloses: value == label when a label is given, else value >= iso.
 struct VoxelSelection {
@@ -38,13 +28,13 @@ struct VoxelSelection {
 //! \brief The smallest box holding every voxel of the extent [0, size) that `selection` contains.
 //!   When the background value 0 is selected, that is the whole extent (as soon as one voxel is
 //!   not stored). Empty when nothing is selected. Leaf nodes are scanned on `threads` threads.
-VoxelBox selected_bounds(const Volume& volume, const VoxelSelection& selection, int threads = 1);
+IndexBox selected_bounds(const Volume& volume, const VoxelSelection& selection, int threads = 1);
 
 //! \brief Classifies the voxels of `box` (i fastest, then j, then k): inside[p] = 1 when `selection`
 //!   contains the voxel's value, else 0; and when `values` is not null, values[p] = the value (as float).
 //!   Voxels of the box outside the volume's extent read as 0. Reads the grid leaf by leaf (and tile by
 //!   tile) without a dense copy of the values.
-void read_box(const Volume& volume, const VoxelBox& box, const VoxelSelection& selection, std::uint8_t* inside,
+void read_box(const Volume& volume, const IndexBox& box, const VoxelSelection& selection, std::uint8_t* inside,
               float* values = nullptr);
 
 }  // namespace core

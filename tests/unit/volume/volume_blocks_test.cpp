@@ -30,15 +30,15 @@ core::DenseVolume labels_volume() {
   return v;
 }
 
-core::VoxelBox dense_bounds(const core::DenseVolume& v, int label) {
-  core::VoxelBox box;
+core::IndexBox dense_bounds(const core::DenseVolume& v, int label) {
+  core::IndexBox box;
   for (int k = 0; k < v.geometry.size[2]; ++k)
     for (int j = 0; j < v.geometry.size[1]; ++j)
       for (int i = 0; i < v.geometry.size[0]; ++i) {
         if (v.labels[v.index(i, j, k)] != label) continue;
         if (box.is_empty()) box = {{i, j, k}, {i, j, k}};
-        box.lo = {std::min(box.lo[0], i), std::min(box.lo[1], j), std::min(box.lo[2], k)};
-        box.hi = {std::max(box.hi[0], i), std::max(box.hi[1], j), std::max(box.hi[2], k)};
+        box.first = {std::min(box.first[0], i), std::min(box.first[1], j), std::min(box.first[2], k)};
+        box.last = {std::max(box.last[0], i), std::max(box.last[1], j), std::max(box.last[2], k)};
       }
   return box;
 }
@@ -59,20 +59,20 @@ TEST(VolumeBlocks, SelectedBoundsAreExact) {
   // value >= 6: labels 7 and 9
   core::VoxelSelection at_least;
   at_least.iso = 6;
-  core::VoxelBox expected = dense_bounds(dense, 7);
-  expected.hi = {52, 40, 36};
+  core::IndexBox expected = dense_bounds(dense, 7);
+  expected.last = {52, 40, 36};
   EXPECT_EQ(core::selected_bounds(volume, at_least), expected);
   // The background selected: the whole extent.
   at_least.iso = -1;
-  EXPECT_EQ(core::selected_bounds(volume, at_least), (core::VoxelBox{{0, 0, 0}, {52, 40, 36}}));
+  EXPECT_EQ(core::selected_bounds(volume, at_least), (core::IndexBox{{0, 0, 0}, {52, 40, 36}}));
 }
 
 TEST(VolumeBlocks, ReadBoxMatchesTheDenseVolume) {
   const core::DenseVolume dense = labels_volume();
   const core::Volume volume = core::Volume::from_dense(dense);
   // Boxes inside, across leaf borders, and reaching one voxel beyond the extent on every side.
-  for (const core::VoxelBox& box : {core::VoxelBox{{3, 5, 7}, {44, 30, 33}}, core::VoxelBox{{-1, -1, -1}, {53, 41, 37}},
-                                    core::VoxelBox{{8, 8, 16}, {39, 23, 31}}}) {
+  for (const core::IndexBox& box : {core::IndexBox{{3, 5, 7}, {44, 30, 33}}, core::IndexBox{{-1, -1, -1}, {53, 41, 37}},
+                                    core::IndexBox{{8, 8, 16}, {39, 23, 31}}}) {
     for (bool by_label : {true, false}) {
       core::VoxelSelection selection;
       if (by_label) selection.label = 5;
@@ -81,9 +81,9 @@ TEST(VolumeBlocks, ReadBoxMatchesTheDenseVolume) {
       std::vector<float> values(box.voxel_count(), -99);
       core::read_box(volume, box, selection, inside.data(), values.data());
       std::size_t p = 0, selected = 0;
-      for (int k = box.lo[2]; k <= box.hi[2]; ++k)
-        for (int j = box.lo[1]; j <= box.hi[1]; ++j)
-          for (int i = box.lo[0]; i <= box.hi[0]; ++i, ++p) {
+      for (int k = box.first[2]; k <= box.last[2]; ++k)
+        for (int j = box.first[1]; j <= box.last[1]; ++j)
+          for (int i = box.first[0]; i <= box.last[0]; ++i, ++p) {
             const bool is_in_extent = i >= 0 && j >= 0 && k >= 0 && i < 53 && j < 41 && k < 37;
             const int label = is_in_extent ? dense.labels[dense.index(i, j, k)] : 0;
             ASSERT_EQ(values[p], static_cast<float>(label)) << i << " " << j << " " << k;
@@ -103,7 +103,7 @@ TEST(VolumeBlocks, ReadBoxOfAnImage) {
   dense.kind = core::VolumeKind::image;
   for (std::size_t n = 0; n < dense.geometry.voxel_count(); ++n) dense.image.push_back(n % 5 == 0 ? 0.0f : 0.25f * float(n % 13));
   const core::Volume volume = core::Volume::from_dense(dense);
-  const core::VoxelBox box{{2, 0, 1}, {19, 16, 8}};
+  const core::IndexBox box{{2, 0, 1}, {19, 16, 8}};
   core::VoxelSelection selection;
   selection.iso = 1.5;
   std::vector<std::uint8_t> inside(box.voxel_count());

@@ -20,6 +20,7 @@
 
 #include "libcore/errors.h"
 #include "libcore/io/atomic_output.h"
+#include "libcore/io/log.h"
 
 namespace formats {
 namespace {
@@ -1109,6 +1110,14 @@ core::SurfaceMesh read_ply(std::istream& in, const std::string& name) {
       binary.read(element, mesh);
     }
   }
+  // Every face has at least 3 vertices (checked above), so more triangles than faces means polygons:
+  // the user should know the surface was changed on reading.
+  std::uint64_t faces = 0;
+  for (const Element& element : header.elements)
+    if (element.kind == Kind::face) faces += element.count;
+  if (mesh.triangles.size() > faces)
+    core::log::warn("faces with more than 3 vertices were fan-triangulated: " + std::to_string(faces) + " faces became " +
+                    std::to_string(mesh.triangles.size()) + " triangles (" + name + ")");
   return mesh;
 }
 

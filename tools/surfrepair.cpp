@@ -48,6 +48,7 @@ nlohmann::json changes_of(const core::RepairReport& r) {
           {"self_intersection_removal_undone", r.self_intersection_removal_undone ? 1 : 0},
           {"refill_faces_removed", r.refill_removed_faces},
           {"refill_faces_added", r.refill_added_faces},
+          {"refill_handles_removed", r.refill_handles_removed},
           {"reoriented_shells", r.reoriented_shells},
           {"isolated_vertices", r.isolated_vertices}};
 }

@@ -9,6 +9,7 @@
 #include "formats/mesh_io.h"
 #include "libcore/cli/tool_main.h"
 #include "libcore/errors.h"
+#include "libcore/io/log.h"
 #include "libcore/surface/smooth.h"
 
 namespace {
@@ -154,8 +155,12 @@ void run(const core::cli::Args& args, core::cli::Report& report) {
     volume["change_percent"] = result.volume_before != 0
                                    ? 100.0 * (result.volume_after - result.volume_before) / result.volume_before
                                    : 0.0;
+    volume["collapsed_shells"] = result.collapsed_shells;
   }
   report.add("volume", volume);
+  if (result.collapsed_shells > 0)
+    core::log::warn(std::to_string(result.collapsed_shells) + " closed shell" + (result.collapsed_shells == 1 ? "" : "s") +
+                    " collapsed or turned inside out: islands of a few voxels, which volseg --min-component removes first");
   report.add("displacement", nlohmann::json{{"max", result.max_displacement},
                                             {"mean", result.mean_displacement},
                                             {"clamped", result.clamped}});

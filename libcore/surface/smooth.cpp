@@ -9,6 +9,7 @@
 #include "libcore/errors.h"
 #include "libcore/io/log.h"
 #include "libcore/surface/surface_volume.h"
+#include "libcore/surface/topology.h"
 #include "libcore/surface/windowed_sinc.h"
 #include "libcore/util/parallel_for.h"
 
@@ -161,6 +162,29 @@ double bbox_diagonal(const std::vector<Vec3>& points, const SmoothingStencil& st
   return std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
 }
 
+
+// Signed volume of each shell (faces connected through edges), from the shell's first vertex: for a
+// closed shell it does not depend on the apex, and a near apex keeps a small shell's digits.
+std::vector<double> shell_volumes(const SurfaceMesh& mesh, const Shells& shells) {
+  std::vector<double> six(static_cast<std::size_t>(shells.count), 0.0);
+  std::vector<Vec3> apex(six.size());
+  std::vector<char> has_apex(six.size(), 0);
+  for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
+    const auto& t = mesh.triangles[f];
+    const auto s = static_cast<std::size_t>(shells.shell_of_face[f]);
+    if (!has_apex[s]) {
+      apex[s] = mesh.points[static_cast<std::size_t>(t[0])];
+      has_apex[s] = 1;
+    }
+    const Vec3 a = mesh.points[static_cast<std::size_t>(t[0])] - apex[s];
+    const Vec3 b = mesh.points[static_cast<std::size_t>(t[1])] - apex[s];
+    const Vec3 c = mesh.points[static_cast<std::size_t>(t[2])] - apex[s];
+    six[s] += dot(a, cross(b, c));
+  }
+  for (double& v : six) v /= 6.0;
+  return six;
+}
+
 }  // namespace
 
 const char* to_string(SmoothMethod method) {
@@ -196,6 +220,15 @@ SmoothResult smooth(SurfaceMesh& mesh, const SmoothParams& params, Progress prog
   result.non_manifold_edges = stencil.non_manifold_edges;
   result.is_closed = stencil.boundary_edges == 0;
   result.volume_before = enclosed_volume(mesh);
+  // Per shell, on closed surfaces only (an open shell has no volume): to find those the smoothing
+  // collapses. The sinc filter (as VTK's) passes only low frequencies, and a shell of a few vertices,
+  // such as the octahedron marching cubes makes of a single voxel, has none: it shrinks to a point.
+  Shells shells;
+  std::vector<double> shell_volume_before;
+  if (result.is_closed) {
+    shells = face_shells(SurfaceTopology(mesh));
+    shell_volume_before = shell_volumes(mesh, shells);
+  }
 
   const std::vector<Vec3> original = mesh.points;
   std::vector<Vec3>& x = mesh.points;
@@ -257,6 +290,15 @@ SmoothResult smooth(SurfaceMesh& mesh, const SmoothParams& params, Progress prog
   }
   result.mean_displacement = x.empty() ? 0 : sum / static_cast<double>(x.size());
   result.volume_after = enclosed_volume(mesh);
+  if (result.is_closed) {
+    const std::vector<double> after = shell_volumes(mesh, shells);
+    for (std::size_t k = 0; k < after.size(); ++k) {
+      const double before = shell_volume_before[k];
+      const bool is_flipped = (before > 0 && after[k] <= 0) || (before < 0 && after[k] >= 0);
+      if (before != 0 && (is_flipped || std::fabs(after[k]) < collapsed_fraction * std::fabs(before)))
+        ++result.collapsed_shells;
+    }
+  }
   return result;
 }
 

@@ -78,7 +78,13 @@ struct SmoothResult {
   double max_displacement = 0;   //!< mm, largest distance of a vertex from its input position
   double mean_displacement = 0;  //!< mm, over all vertices
   std::size_t clamped = 0;       //!< vertices max_displacement pulled back in the last iteration
+  //! closed surfaces: shells whose signed volume changed sign or fell below collapsed_fraction of
+  //! its input value (sinc takes a shell of a few vertices, such as a one-voxel island, to a point)
+  std::size_t collapsed_shells = 0;
 };
+
+//! A shell left with less than this fraction of its volume counts as collapsed.
+constexpr double collapsed_fraction = 1e-3;
 
 //! Taubin's mu for a pass band: 1/lambda + 1/mu = k_pb.
 double taubin_mu(double lambda, double pass_band);

@@ -17,11 +17,14 @@
 //!     vertex touching are not an intersection): PMP::experimental::remove_self_intersections (the
 //!     faces around them are removed and the hole refilled or smoothed, locally; undone when it
 //!     removed more than 5% of the faces, as it can delete most of a shell), then for what it
-//!     leaves, attempts on the mesh as it was: remove the faces of the intersecting pairs and 0, 1,
-//!     ... 6 rings of faces around them, refill each hole (PMP::triangulate_refine_and_fair_hole),
-//!     and keep the first result with no intersection, the same shells and Euler characteristic and
-//!     no non-manifold vertex. Attempts stop when one would remove more than 5% of the faces (beyond
-//!     that it is no local repair: the intersections stay, and are reported);
+//!     leaves, cluster by cluster (intersecting faces linked by pairs and shared vertices), attempts
+//!     on the mesh as it was: remove the cluster's faces and 0, 1, ... 6 rings of faces around them,
+//!     refill each hole (PMP::triangulate_refine_and_fair_hole), and keep the first result where
+//!     the cluster's intersections are gone, no new one appeared, the shells stayed, no vertex is
+//!     non-manifold and V - E + F did not fall (a handle closed where the surface touched itself
+//!     is allowed and counted). At most 64 attempts, and none that would bring the faces removed
+//!     to more than 5% of the faces (beyond that it is no local repair: the intersections stay,
+//!     and are reported);
 //!  9. orient every closed shell outward, cavities inward (PMP::orient_to_bound_a_volume);
 //! 10. drop vertices no face uses, round to float (RepairParams::float_coordinates), and check the
 //!     result (RepairReport::after).
@@ -64,6 +67,7 @@ struct RepairReport {
   bool self_intersection_removal_undone = false;  //!< step 8: PMP's result removed too much and was undone
   std::size_t refill_removed_faces = 0;       //!< step 8 fallback: faces removed around what PMP left
   std::size_t refill_added_faces = 0;         //!< step 8 fallback: faces of the refilled holes
+  std::size_t refill_handles_removed = 0;     //!< step 8 fallback: handles a refill closed (a tunnel cut where it touched itself)
   int refill_rings = -1;                      //!< step 8 fallback: rings around the pairs removed (-1: not used)
   bool self_intersections_removed = false;    //!< step 8 ran and no intersection is left
   std::size_t reoriented_shells = 0;          //!< shells turned inside out by step 9

@@ -20,7 +20,9 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <iterator>
+#include <map>
 #include <tuple>
 #include <utility>
 #include <set>
@@ -104,14 +106,17 @@ std::pair<long, std::size_t> topology_of(Mesh& mesh) {
 // rings of faces around them are removed, and every hole this opens is refilled by
 // PMP::triangulate_refine_and_fair_hole (the patch follows the curvature around it, so it does not
 // cut the surface again as a flat patch might; plain triangulate_and_refine_hole when fairing
-// fails). The attempt counts only if every hole closed, the shells and V - E + F stayed (a hole
-// through the shell's middle would otherwise close as two shells), no vertex became non-manifold
-// and no intersection is left. False when the region grew past `limit` faces.
+// fails). The attempt counts only if every hole closed, the shells stayed (a region cut through a
+// thin bridge would otherwise close as two shells), V - E + F did not fall (it rises by 2 when a
+// refill closes a handle where the surface touched itself: counted in `handles_removed`), no vertex
+// became non-manifold, and at most `pairs_left` intersecting pairs remain (those of the other
+// clusters). too_large when the region grew past `limit` faces.
 enum class Attempt { repaired, failed, too_large };
 
 Attempt remove_and_refill_once(const Mesh& mesh, const std::pair<long, std::size_t>& topology,
-                               const std::vector<std::pair<Face, Face>>& pairs, int rings, double limit, Mesh& result,
-                               std::size_t& removed, std::size_t& added) {
+                               const std::vector<std::pair<Face, Face>>& pairs, std::size_t pairs_left, int rings,
+                               double limit, Mesh& result, std::size_t& removed, std::size_t& added,
+                               std::size_t& handles_removed) {
   std::set<Face> doomed;
   for (const auto& [a, b] : pairs) {
     doomed.insert(a);
@@ -148,36 +153,94 @@ Attempt remove_and_refill_once(const Mesh& mesh, const std::pair<long, std::size
     added += patch.size();
   }
   result.collect_garbage();
-  for (Halfedge h : result.halfedges())
-    if (result.is_border(h) && !mesh.is_border(h)) return Attempt::failed;  // (cannot happen when all closed)
+  const auto borders = [](const Mesh& m) {
+    std::size_t n = 0;
+    for (Halfedge h : m.halfedges()) n += m.is_border(h) ? 1 : 0;
+    return n;
+  };
+  if (borders(result) > borders(mesh)) return Attempt::failed;
   std::vector<Halfedge> pinched;
   PMP::non_manifold_vertices(result, std::back_inserter(pinched));
-  if (!pinched.empty() || topology_of(result) != topology) return Attempt::failed;
-  return count_intersections(result) == 0 ? Attempt::repaired : Attempt::failed;
+  const auto after = topology_of(result);
+  if (!pinched.empty() || after.second != topology.second || after.first < topology.first) return Attempt::failed;
+  handles_removed = static_cast<std::size_t>((after.first - topology.first) / 2);
+  return count_intersections(result) <= pairs_left ? Attempt::repaired : Attempt::failed;
 }
 
-// What PMP's experimental removal leaves: attempts with 0, 1, 2, ... `max_rings` rings around the
-// intersecting faces, each on the mesh as it was, until one leaves no intersection. An attempt that
-// would remove more than `budget` of the faces is not made: that is no longer a local repair (two
-// interpenetrating shells would be deleted whole), and the intersections are left to be reported.
+// Groups of intersecting faces, each repaired on its own (one that cannot be must not hold back
+// the others): faces of a pair, and faces of pairs sharing a vertex, are in one cluster. Numbered
+// by their lowest face, in the face property "f:cluster" (-1 elsewhere), which follows the faces
+// through copies and garbage collection. Returns the number of clusters.
+int mark_clusters(Mesh& mesh, const std::vector<std::pair<Face, Face>>& pairs) {
+  std::map<Face, Face> parent;
+  std::function<Face(Face)> root = [&](Face f) {
+    while (parent[f] != f) f = parent[f] = parent[parent[f]];
+    return f;
+  };
+  auto join = [&](Face a, Face b) {
+    a = root(a), b = root(b);
+    if (a != b) parent[std::max(a, b)] = std::min(a, b);
+  };
+  for (const auto& [a, b] : pairs) parent.emplace(a, a), parent.emplace(b, b);
+  for (const auto& [a, b] : pairs) join(a, b);
+  for (const auto& entry : parent) {
+    const Face f = entry.first;
+    for (Vertex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
+      for (Face g : CGAL::faces_around_target(mesh.halfedge(v), mesh))
+        if (g != Mesh::null_face() && parent.count(g)) join(f, g);
+  }
+  auto cluster = mesh.add_property_map<Face, int>("f:cluster", -1).first;
+  std::map<Face, int> number;  // roots in ascending order: the lowest face of each cluster
+  for (const auto& entry : parent) {
+    const Face r = root(entry.first);
+    const auto it = number.emplace(r, static_cast<int>(number.size())).first;
+    cluster[entry.first] = it->second;
+  }
+  return static_cast<int>(number.size());
+}
+
+// What PMP's experimental removal leaves, cluster by cluster: attempts with 0, 1, 2, ... `max_rings`
+// rings around the cluster's intersecting faces, each on the mesh as it was, until one removes the
+// cluster's intersections. An attempt that would bring the faces removed in all to more than
+// `budget` of the faces is not made: that is no longer a local repair (two interpenetrating shells
+// would be deleted whole), and those intersections are left to be reported. At most `max_attempts`
+// attempts, as each checks the whole mesh again.
 void remove_and_refill(Mesh& mesh, int max_rings, double budget, RepairReport& report) {
-  const auto pairs = intersecting_pairs(mesh);
+  constexpr int max_attempts = 64;
+  auto pairs = intersecting_pairs(mesh);
   if (pairs.empty()) return;
   const double limit = budget * static_cast<double>(mesh.number_of_faces());
-  const auto topology = topology_of(mesh);
-  for (int rings = 0; rings <= max_rings; ++rings) {
-    Mesh result;
-    std::size_t removed = 0, added = 0;
-    const Attempt attempt = remove_and_refill_once(mesh, topology, pairs, rings, limit, result, removed, added);
-    if (attempt == Attempt::too_large) return;
-    if (attempt == Attempt::repaired) {
-      mesh = std::move(result);
-      report.refill_removed_faces += removed;
-      report.refill_added_faces += added;
-      report.refill_rings = rings;
-      return;
+  double spent = 0;
+  auto topology = topology_of(mesh);
+  const int clusters = mark_clusters(mesh, pairs);
+  int attempts = 0;
+  for (int k = 0; k < clusters && attempts < max_attempts && !pairs.empty(); ++k) {
+    const auto cluster = mesh.property_map<Face, int>("f:cluster").first;
+    std::vector<std::pair<Face, Face>> mine;
+    for (const auto& pair : pairs)
+      if (cluster[pair.first] == k || cluster[pair.second] == k) mine.push_back(pair);
+    if (mine.empty()) continue;  // gone with an earlier cluster's repair
+    for (int rings = 0; rings <= max_rings && attempts < max_attempts; ++rings, ++attempts) {
+      Mesh result;
+      std::size_t removed = 0, added = 0, handles = 0;
+      const Attempt attempt = remove_and_refill_once(mesh, topology, mine, pairs.size() - mine.size(), rings,
+                                                     limit - spent, result, removed, added, handles);
+      if (attempt == Attempt::too_large) break;
+      if (attempt == Attempt::repaired) {
+        mesh = std::move(result);
+        spent += static_cast<double>(removed);
+        report.refill_removed_faces += removed;
+        report.refill_added_faces += added;
+        report.refill_rings = std::max(report.refill_rings, rings);
+        report.refill_handles_removed += handles;
+        topology = topology_of(mesh);
+        pairs = intersecting_pairs(mesh);
+        break;
+      }
     }
   }
+  auto cluster = mesh.property_map<Face, int>("f:cluster").first;
+  mesh.remove_property_map(cluster);
 }
 
 }  // namespace

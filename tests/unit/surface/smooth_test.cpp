@@ -418,6 +418,35 @@ TEST(Smooth, ReportsVolumesAndDisplacements) {
   EXPECT_EQ(r.simple, m.points.size());
 }
 
+// A closed surface with a one-voxel island beside it (an octahedron, as marching cubes makes of a
+// single voxel): the sinc filter takes the island to a point (VTK's does too); the count says so,
+// and only the island is counted. An inside-out cavity that stays is no collapse either.
+TEST(Smooth, CountsShellsTheSmoothingCollapses) {
+  SurfaceMesh octahedron;
+  octahedron.points = {{0.5, 0, 0}, {-0.5, 0, 0}, {0, 0.5, 0}, {0, -0.5, 0}, {0, 0, 0.5}, {0, 0, -0.5}};
+  octahedron.triangles = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4}, {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
+  ASSERT_GT(core::enclosed_volume(octahedron), 0);
+  SurfaceMesh cavity = test::icosphere(3, 4.0);
+  for (auto& f : cavity.triangles) std::swap(f[1], f[2]);
+  const SurfaceMesh input =
+      test::merged(test::merged(test::icosphere(3, 10.0), cavity), test::translated(octahedron, {30, 0, 0}));
+  SurfaceMesh m = input;
+  const core::SmoothResult sinc = core::smooth(m, params_for(SmoothMethod::sinc, 20));
+  EXPECT_EQ(sinc.collapsed_shells, 1u);
+  // The island is (nearly) a point now; the spheres kept their size.
+  double island = 0;
+  for (std::size_t v = input.points.size() - 6; v < input.points.size(); ++v)
+    island = std::max(island, core::norm(m.points[v] - Vec3{30, 0, 0}));
+  EXPECT_LT(island, 0.05);
+  EXPECT_NEAR(core::norm(m.points[0]), 10.0, 0.5);
+  // The thesis' Laplacian (10 x 0.01) shrinks nothing away.
+  SurfaceMesh l = input;
+  EXPECT_EQ(core::smooth(l, params_for(SmoothMethod::laplace, 10)).collapsed_shells, 0u);
+  // Open surfaces have no volume: nothing is counted.
+  SurfaceMesh open = test::open_cylinder(12, 3);
+  EXPECT_EQ(core::smooth(open, params_for(SmoothMethod::sinc, 20)).collapsed_shells, 0u);
+}
+
 // ---------------------------------------------------------------------------------------------
 // VTK 9.1 on the same input: vtkSmoothPolyDataFilter and vtkWindowedSincPolyDataFilter with double
 // points, so that the only differences are rounding.

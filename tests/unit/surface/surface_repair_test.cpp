@@ -241,6 +241,35 @@ TEST(SurfaceRepair, LeavesInterpenetratingShellsAndSaysSo) {
   EXPECT_LE(r.refill_removed_faces, faces / 20 + 1);
 }
 
+// Clusters are repaired one by one: two spheres through each other (no local repair) do not keep
+// a third sphere's pushed-through vertex from being repaired, nor take its budget.
+TEST(SurfaceRepair, RepairsEachClusterOnItsOwn) {
+  SurfaceMesh pushed = test::icosphere(3, 10.0);
+  pushed.points[0] = -1.3 * pushed.points[0] + core::Vec3{0.37, -0.21, 0.13};
+  pushed.points[7] = -1.2 * pushed.points[7] + core::Vec3{-0.11, 0.23, 0.07};
+  SurfaceMesh m = with_regions(test::merged(test::icosphere(2, 5.0), test::translated(test::icosphere(2, 4.0), {3.1, 1.7, -0.9})), 1);
+  const std::size_t overlapping = m.triangles.size();
+  m = test::merged(m, test::translated(pushed, {40, 0, 0}));
+  m.region.resize(m.triangles.size(), 2);
+  const RepairReport r = core::repair_surface(m);
+  EXPECT_FALSE(r.after.is_clean());
+  EXPECT_GT(r.after.self_intersecting_pairs, 0u);
+  EXPECT_GT(r.refill_removed_faces + r.pmp_removed_faces, 0u);
+  EXPECT_EQ(r.after.shells, 3);
+  // The pushed sphere alone, as the repair left it: clean, one shell of genus 0.
+  SurfaceMesh third;
+  third.points = m.points;
+  for (std::size_t f = 0; f < m.triangles.size(); ++f)
+    if (m.region[f] == 2) third.triangles.push_back(m.triangles[f]);
+  ASSERT_GT(third.triangles.size(), 1000u);
+  const core::SurfaceCheck alone = core::check_surface(third);
+  EXPECT_EQ(alone.self_intersecting_pairs, 0u) << alone.summary();
+  EXPECT_EQ(alone.boundary_edges, 0u);
+  EXPECT_EQ(alone.genus, 0);
+  // The overlapping spheres kept their faces but for local changes.
+  EXPECT_GT(m.triangles.size() - third.triangles.size(), overlapping - overlapping / 20);
+}
+
 TEST(SurfaceRepair, Deterministic) {
   SurfaceMesh a = test::icosphere(3, 10.0);
   a.points[0] = -1.3 * a.points[0] + core::Vec3{0.37, -0.21, 0.13};

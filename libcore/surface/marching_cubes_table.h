@@ -25,7 +25,7 @@
 
 namespace core::mc {
 
-constexpr int kMaxCaseTriangles = 5;  //!< the most triangles any case has (checked when derived)
+constexpr int kMaxCaseTriangles = 5;  //!< the most triangles any case has
 
 struct CubeCase {
   std::uint8_t n_triangles = 0;

@@ -155,8 +155,8 @@ void expect_closed_shells(const core::SurfaceMesh& mesh, int expected_shells, co
 }
 
 TEST(MarchingCubesTable, EveryTriangleUsesCrossingEdgesAndCountsAreVtks) {
-  // vtkMarchingCubes' triangle count per case (VTK 9.1, measured on each 2x2x2 pattern): the table is
-  // derived independently, so the counts are the check that it makes the same surfaces.
+  // vtkMarchingCubes' triangle count per case (VTK 9.1, measured on each 2x2x2 pattern): a check that
+  // needs no python (EveryCubeCaseHasVtksTriangles compares the triangles themselves with VTK).
   const int vtk_counts[256] = {
       0, 1, 1, 2, 1, 2, 2, 3, 1, 2, 2, 3, 2, 3, 3, 2, 1, 2, 2, 3, 2, 3, 3, 4, 2, 3, 3, 4, 3, 4, 4, 3,
       1, 2, 2, 3, 2, 3, 3, 4, 2, 3, 3, 4, 3, 4, 4, 3, 2, 3, 3, 2, 3, 4, 4, 3, 3, 4, 4, 3, 4, 5, 5, 2,

@@ -9,7 +9,6 @@
 #include "libcore/errors.h"
 #include "libcore/io/log.h"
 #include "libcore/surface/surface_volume.h"
-#include "libcore/surface/topology.h"
 #include "libcore/surface/windowed_sinc.h"
 #include "libcore/util/parallel_for.h"
 
@@ -163,15 +162,41 @@ double bbox_diagonal(const std::vector<Vec3>& points, const SmoothingStencil& st
 }
 
 
-// Signed volume of each shell (faces connected through edges), from the shell's first vertex: for a
-// closed shell it does not depend on the apex, and a near apex keeps a small shell's digits.
-std::vector<double> shell_volumes(const SurfaceMesh& mesh, const Shells& shells) {
-  std::vector<double> six(static_cast<std::size_t>(shells.count), 0.0);
+// The shell of each face, for the volumes below: faces joined through shared vertices (union-find
+// on the vertices; cheaper than the edge-connected shells of topology.h, and the same but where two
+// shells touch at a vertex, whose volumes then add up, which is fine for telling a collapse).
+std::vector<int> face_groups(const SurfaceMesh& mesh, int& count) {
+  std::vector<int> parent(mesh.points.size());
+  for (std::size_t v = 0; v < parent.size(); ++v) parent[v] = static_cast<int>(v);
+  auto root = [&](int v) {
+    while (parent[static_cast<std::size_t>(v)] != v)
+      v = parent[static_cast<std::size_t>(v)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(v)])];
+    return v;
+  };
+  for (const auto& t : mesh.triangles)
+    for (int k = 1; k < 3; ++k) {
+      const int a = root(t[0]), b = root(t[k]);
+      if (a != b) parent[static_cast<std::size_t>(std::max(a, b))] = std::min(a, b);
+    }
+  std::vector<int> number(parent.size(), -1), group(mesh.triangles.size());
+  count = 0;
+  for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
+    int& n = number[static_cast<std::size_t>(root(mesh.triangles[f][0]))];
+    if (n < 0) n = count++;
+    group[f] = n;
+  }
+  return group;
+}
+
+// Signed volume of each group of faces, from the group's first vertex: for a closed shell it does
+// not depend on the apex, and a near apex keeps a small shell's digits.
+std::vector<double> shell_volumes(const SurfaceMesh& mesh, const std::vector<int>& group, int count) {
+  std::vector<double> six(static_cast<std::size_t>(count), 0.0);
   std::vector<Vec3> apex(six.size());
   std::vector<char> has_apex(six.size(), 0);
   for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
     const auto& t = mesh.triangles[f];
-    const auto s = static_cast<std::size_t>(shells.shell_of_face[f]);
+    const auto s = static_cast<std::size_t>(group[f]);
     if (!has_apex[s]) {
       apex[s] = mesh.points[static_cast<std::size_t>(t[0])];
       has_apex[s] = 1;
@@ -223,11 +248,12 @@ SmoothResult smooth(SurfaceMesh& mesh, const SmoothParams& params, Progress prog
   // Per shell, on closed surfaces only (an open shell has no volume): to find those the smoothing
   // collapses. The sinc filter (as VTK's) passes only low frequencies, and a shell of a few vertices,
   // such as the octahedron marching cubes makes of a single voxel, has none: it shrinks to a point.
-  Shells shells;
+  int n_groups = 0;
+  std::vector<int> group;
   std::vector<double> shell_volume_before;
   if (result.is_closed) {
-    shells = face_shells(SurfaceTopology(mesh));
-    shell_volume_before = shell_volumes(mesh, shells);
+    group = face_groups(mesh, n_groups);
+    shell_volume_before = shell_volumes(mesh, group, n_groups);
   }
 
   const std::vector<Vec3> original = mesh.points;
@@ -291,7 +317,7 @@ SmoothResult smooth(SurfaceMesh& mesh, const SmoothParams& params, Progress prog
   result.mean_displacement = x.empty() ? 0 : sum / static_cast<double>(x.size());
   result.volume_after = enclosed_volume(mesh);
   if (result.is_closed) {
-    const std::vector<double> after = shell_volumes(mesh, shells);
+    const std::vector<double> after = shell_volumes(mesh, group, n_groups);
     for (std::size_t k = 0; k < after.size(); ++k) {
       const double before = shell_volume_before[k];
       const bool is_flipped = (before > 0 && after[k] <= 0) || (before < 0 && after[k] >= 0);

@@ -1,0 +1,88 @@
+#pragma once
+//! \file Internal: one run of CGAL's Mesh_3 on a labelled voxel block, behind plain types so that
+//! only label_mesh_cgal.cpp includes CGAL's Mesh_3 headers (they take minutes to compile).
+//! label_mesher.cpp prepares the block, sizes and seeds, and retries with other seeds.
+//!
+//! Coordinates here are local millimetres: voxel (i, j, k) of the block sits at
+//! (i sx, j sy, k sz); the caller maps them to the world frame.
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "libcore/geometry/vec3.h"
+
+namespace core::detail {
+
+//! Subdomain indices per voxel (0 = outside, 1..n = selected labels), i fastest. The block must
+//! have a margin of background voxels so that every surface closes inside it.
+struct LabelBlock {
+  std::array<int, 3> size{0, 0, 0};
+  std::array<double, 3> spacing{1, 1, 1};
+  std::vector<std::uint8_t> subdomain;
+  //! 1 where parts are thin (local thickness field), 0 elsewhere; empty = nowhere thin.
+  std::vector<std::uint8_t> is_fine;
+};
+
+//! Mesh_3 criteria, millimetres and degrees. Cells of subdomain s get cell_size[s] (index 0 unused);
+//! the fine values apply where LabelBlock::is_fine is set (at the nearest voxel).
+struct CgalCriteria {
+  double facet_angle = 30;
+  double facet_size = 2;
+  double facet_distance = 0.5;
+  double cell_radius_edge = 1.414;
+  std::vector<double> cell_size;
+  double fine_facet_size = 1;
+  double fine_facet_distance = 0.25;
+  double fine_cell_size = 1;
+  double relative_error_bound = 1e-6;  //!< of the block's half diagonal, for surface points
+};
+
+//! A point inside a part of the domain from which rays are shot to put the first surface points
+//! (as CGAL's initialize_triangulation_from_labeled_image does per connected component).
+struct CgalSeed {
+  Vec3 point;
+  double reach = 1;  //!< ray length, mm
+  //! Hits closer than this (mm) to a point already inserted are skipped: thin-part seeds lie close
+  //! together and would make tiny edges. 0 for component seeds, whose every hit counts (a one-voxel
+  //! component needs them all to be meshed).
+  double min_spacing = 0;
+};
+
+struct CgalQualityPlan {
+  int lloyd_iterations = 20;               //!< 0 = no Lloyd
+  std::vector<double> perturb_bounds{0, 15, 18, 20};  //!< sliver bounds, degrees, in order; 0 = CGAL's "as far as it goes"
+  double exude_bound = 20;                 //!< degrees; < 0 = no exudation
+  double phase_time_limit = 0;             //!< seconds per optimisation phase, 0 = none
+};
+
+struct CgalPhase {
+  std::string name;
+  double seconds = 0;
+};
+
+//! The complex of one run: tets in subdomains, and the boundary/interface triangles oriented with
+//! their normal leaving subdomain `inner` towards `outer` (0 = outside).
+struct CgalMesh {
+  std::vector<Vec3> points;
+  std::vector<std::array<int, 4>> tets;  //!< positive orientation
+  std::vector<int> tet_subdomain;
+  std::vector<std::array<int, 3>> facets;
+  std::vector<int> facet_inner, facet_outer;
+  std::size_t initial_points = 0;
+  std::vector<CgalPhase> phases;
+};
+
+//! \brief Meshes the block: surface points from the seeds (rays rotated by `seed`), Delaunay refinement,
+//!   then Lloyd, perturbation and exudation as planned. Sequential, so the same inputs and seed give
+//!   the same mesh.
+//! \throw ProcessingError when CGAL fails (its exceptions are translated)
+CgalMesh cgal_mesh_labels(const LabelBlock& block, const CgalCriteria& criteria, const std::vector<CgalSeed>& seeds,
+                          const CgalQualityPlan& plan, unsigned seed);
+
+//! The subdomain CGAL's labelled-image domain sees at a local point: of the labels at the 8 voxels
+//! around it, the one whose trilinear indicator is largest (first in corner order on ties); 0 outside.
+int subdomain_at(const LabelBlock& block, const Vec3& local);
+
+}  // namespace core::detail

@@ -1,0 +1,482 @@
+// vol2tet's mesher around CGAL: the labelled block, its components and thin parts, the seeds and
+// sizes, the retries with other seeds, and the mesh mapped to the world frame.
+
+#include "libcore/tetmesh/label_mesher.h"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <set>
+
+#include "libcore/errors.h"
+#include "libcore/tetmesh/label_mesh_cgal.h"
+#include "libcore/tetmesh/tet_quality.h"
+#include "libcore/volume/dense_block.h"
+#include "libcore/volume/distance_transform.h"
+
+namespace core {
+
+namespace {
+
+using detail::CgalMesh;
+using detail::LabelBlock;
+
+constexpr int margin = 2;  // background voxels around the selection, so that every surface closes
+constexpr std::size_t min_thin_part = 20;  // voxels
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+std::size_t offset_of(const std::array<int, 3>& size, int i, int j, int k) {
+  return static_cast<std::size_t>(i) +
+         static_cast<std::size_t>(size[0]) *
+             (static_cast<std::size_t>(j) + static_cast<std::size_t>(size[1]) * static_cast<std::size_t>(k));
+}
+
+void require_positive(double value, const char* what) {
+  if (!(value > 0) || !std::isfinite(value))
+    throw UsageError(std::string(what) + " must be a positive number of millimetres");
+}
+
+void check_params(const LabelMeshParams& p) {
+  require_positive(p.facet_size, "--facet-size");
+  require_positive(p.facet_distance, "--facet-distance");
+  require_positive(p.cell_size, "--cell-size");
+  for (const auto& [label, size] : p.label_cell_size) require_positive(size, "--cell-size");
+  if (!(p.facet_angle > 0 && p.facet_angle <= 30)) throw UsageError("--facet-angle must be in (0, 30] degrees");
+  if (!(p.cell_radius_edge >= 1)) throw UsageError("--cell-radius-edge must be at least 1");
+  if (!(p.min_dihedral >= 0 && p.min_dihedral < 70)) throw UsageError("--min-dihedral must be in [0, 70) degrees");
+  if (p.tries < 1) throw UsageError("--tries must be at least 1");
+  if (p.thin_size < 0 || p.surface_error < 0) throw UsageError("sizes must not be negative");
+}
+
+// The selected labels as subdomains 1..n over the box of their voxels plus the margin.
+struct Selection {
+  LabelBlock block;
+  std::array<int, 3> first{0, 0, 0};  // volume index of block voxel (0, 0, 0)
+  std::vector<std::int32_t> label_of;  // subdomain -> label, [0] = 0
+  std::vector<std::size_t> voxels;     // per subdomain
+};
+
+Selection select_labels(const Volume& volume, const std::vector<std::int32_t>& labels, bool is_mask) {
+  Selection s;
+  s.label_of.push_back(0);
+  const IndexBox stored = stored_bounds(volume);
+  std::vector<std::uint8_t> source;  // subdomain per voxel of `stored`
+  source.resize(stored.voxel_count());
+  if (is_mask) {
+    s.label_of.push_back(1);
+    const DenseBlock<float> block = read_image_block(volume, stored);
+    for (std::size_t n = 0; n < source.size(); ++n) source[n] = block.values[n] > 127.5f ? 1 : 0;
+  } else {
+    std::map<std::int32_t, std::uint8_t> subdomain;
+    for (const std::int32_t label : labels) {
+      subdomain.emplace(label, static_cast<std::uint8_t>(s.label_of.size()));
+      s.label_of.push_back(label);
+    }
+    const DenseBlock<std::int32_t> block = read_label_block(volume, stored);
+    for (std::size_t n = 0; n < source.size(); ++n) {
+      const auto it = subdomain.find(block.values[n]);
+      source[n] = it == subdomain.end() ? 0 : it->second;
+    }
+  }
+  const std::array<int, 3> stored_size{stored.size(0), stored.size(1), stored.size(2)};
+  std::array<int, 3> lo{INT32_MAX, INT32_MAX, INT32_MAX}, hi{-1, -1, -1};
+  for (int k = 0; k < stored_size[2]; ++k)
+    for (int j = 0; j < stored_size[1]; ++j)
+      for (int i = 0; i < stored_size[0]; ++i)
+        if (source[offset_of(stored_size, i, j, k)] != 0) {
+          const int ijk[3] = {i, j, k};
+          for (std::size_t a = 0; a < 3; ++a) lo[a] = std::min(lo[a], ijk[a]), hi[a] = std::max(hi[a], ijk[a]);
+        }
+  if (hi[0] < 0) throw InputError("no voxel of the selected labels");
+  LabelBlock& b = s.block;
+  for (std::size_t a = 0; a < 3; ++a) {
+    b.size[a] = hi[a] - lo[a] + 1 + 2 * margin;
+    b.spacing[a] = volume.geometry().spacing[a];
+    s.first[a] = stored.first[a] + lo[a] - margin;
+  }
+  b.subdomain.assign(static_cast<std::size_t>(b.size[0]) * static_cast<std::size_t>(b.size[1]) *
+                         static_cast<std::size_t>(b.size[2]),
+                     0);
+  s.voxels.assign(s.label_of.size(), 0);
+  for (int k = lo[2]; k <= hi[2]; ++k)
+    for (int j = lo[1]; j <= hi[1]; ++j)
+      for (int i = lo[0]; i <= hi[0]; ++i) {
+        const std::uint8_t v = source[offset_of(stored_size, i, j, k)];
+        b.subdomain[offset_of(b.size, i - lo[0] + margin, j - lo[1] + margin, k - lo[2] + margin)] = v;
+        ++s.voxels[v];
+      }
+  return s;
+}
+
+// 6-connected components of equal subdomain; component id per voxel (-1 = background).
+struct Components {
+  std::vector<std::int32_t> id;
+  std::vector<int> subdomain;
+  std::vector<std::size_t> voxels;
+  std::vector<std::array<double, 3>> index_sum;
+  std::vector<std::size_t> deepest;  // voxel offset with the largest distance to a boundary voxel
+  std::vector<std::int32_t> depth;   // its squared distance
+};
+
+Components find_components(const LabelBlock& b) {
+  Components c;
+  c.id.assign(b.subdomain.size(), -1);
+  std::vector<std::size_t> stack;
+  const std::size_t sx = 1, sy = static_cast<std::size_t>(b.size[0]), sz = sy * static_cast<std::size_t>(b.size[1]);
+  for (std::size_t start = 0; start < b.subdomain.size(); ++start) {
+    if (b.subdomain[start] == 0 || c.id[start] >= 0) continue;
+    const auto component = static_cast<std::int32_t>(c.voxels.size());
+    const std::uint8_t value = b.subdomain[start];
+    c.subdomain.push_back(value);
+    c.voxels.push_back(0);
+    c.index_sum.push_back({0, 0, 0});
+    c.id[start] = component;
+    stack.assign(1, start);
+    while (!stack.empty()) {
+      const std::size_t n = stack.back();
+      stack.pop_back();
+      ++c.voxels.back();
+      const std::size_t i = n % sy, j = (n / sy) % static_cast<std::size_t>(b.size[1]), k = n / sz;
+      auto& sum = c.index_sum.back();
+      sum[0] += static_cast<double>(i), sum[1] += static_cast<double>(j), sum[2] += static_cast<double>(k);
+      // The margin keeps every labelled voxel off the block's faces, so neighbours exist.
+      for (const std::size_t m : {n - sx, n + sx, n - sy, n + sy, n - sz, n + sz})
+        if (b.subdomain[m] == value && c.id[m] < 0) {
+          c.id[m] = component;
+          stack.push_back(m);
+        }
+    }
+  }
+  c.deepest.assign(c.voxels.size(), 0);
+  c.depth.assign(c.voxels.size(), -1);
+  return c;
+}
+
+// Voxels with a 6-neighbour of another subdomain (background included).
+std::vector<std::uint8_t> boundary_voxels(const LabelBlock& b) {
+  std::vector<std::uint8_t> is_boundary(b.subdomain.size(), 0);
+  const std::size_t sy = static_cast<std::size_t>(b.size[0]), sz = sy * static_cast<std::size_t>(b.size[1]);
+  for (std::size_t n = 0; n < b.subdomain.size(); ++n) {
+    const std::uint8_t v = b.subdomain[n];
+    if (v == 0) continue;
+    for (const std::size_t m : {n - 1, n + 1, n - sy, n + sy, n - sz, n + sz})
+      if (b.subdomain[m] != v) {
+        is_boundary[n] = 1;
+        break;
+      }
+  }
+  return is_boundary;
+}
+
+// The mesh of one try in world coordinates, positive tets, with its minimum dihedral angle.
+struct WorldMesh {
+  std::vector<Vec3> points;
+  std::vector<std::array<int, 4>> tets;
+  bool is_mirrored = false;
+  double min_dihedral = 0;
+};
+
+WorldMesh to_world(const CgalMesh& m, const Selection& s, const GridGeometry& g) {
+  WorldMesh w;
+  w.points.reserve(m.points.size());
+  for (const Vec3& p : m.points)
+    w.points.push_back(g.to_world(p.x / g.spacing[0] + s.first[0], p.y / g.spacing[1] + s.first[1],
+                                  p.z / g.spacing[2] + s.first[2]));
+  const auto& d = g.direction;
+  const double det = d[0] * (d[4] * d[8] - d[5] * d[7]) - d[1] * (d[3] * d[8] - d[5] * d[6]) +
+                     d[2] * (d[3] * d[7] - d[4] * d[6]);
+  w.is_mirrored = det < 0;
+  w.tets = m.tets;
+  if (w.is_mirrored)
+    for (auto& t : w.tets) std::swap(t[1], t[2]);
+  w.min_dihedral = m.tets.empty() ? 0 : 180;
+  for (const auto& t : w.tets) {
+    const TetMetrics q = tet_metrics(w.points[static_cast<std::size_t>(t[0])], w.points[static_cast<std::size_t>(t[1])],
+                                     w.points[static_cast<std::size_t>(t[2])], w.points[static_cast<std::size_t>(t[3])]);
+    w.min_dihedral = std::min(w.min_dihedral, q.volume > 0 ? q.min_dihedral : 0.0);
+  }
+  return w;
+}
+
+}  // namespace
+
+std::string labels_present_text(const Volume& volume) {
+  std::string text;
+  for (const auto& [label, count] : volume.label_counts()) text += (text.empty() ? "" : ", ") + std::to_string(label);
+  return text.empty() ? "none" : text;
+}
+
+LabelMeshResult mesh_labels(const Volume& volume, const LabelMeshParams& params, const std::string& name) {
+  check_params(params);
+  LabelMeshResult result;
+  const auto prepare_start = std::chrono::steady_clock::now();
+  std::vector<std::int32_t> labels = params.labels;
+  if (volume.kind() == VolumeKind::image) {
+    if (!is_mask(volume) || volume.stored_voxels() == 0)
+      throw InputError("the volume holds an image, neither a 'labels' grid nor a 0/255 mask", {name});
+    if (!labels.empty() && !(labels.size() == 1 && labels[0] == 1))
+      throw UsageError("a mask has only label 1 (its voxels of 255)", {name});
+    result.is_mask = true;
+    labels = {1};
+  } else {
+    const auto counts = volume.label_counts();
+    if (counts.empty()) throw InputError("the volume holds no label", {name});
+    if (labels.empty())
+      for (const auto& [label, count] : counts) labels.push_back(label);
+    std::sort(labels.begin(), labels.end());
+    labels.erase(std::unique(labels.begin(), labels.end()), labels.end());
+    for (const std::int32_t label : labels)
+      if (counts.count(label) == 0)
+        throw InputError("label " + std::to_string(label) + " is not in the volume (labels present: " +
+                             labels_present_text(volume) + ")",
+                         {name});
+    if (labels.size() > 255) throw InputError("more than 255 labels selected", {name});
+  }
+  for (const auto& [label, size] : params.label_cell_size)
+    if (std::find(labels.begin(), labels.end(), label) == labels.end())
+      throw UsageError("--cell-size " + std::to_string(label) + "=...: label " + std::to_string(label) +
+                       " is not selected");
+
+  Selection s = select_labels(volume, labels, result.is_mask);
+  LabelBlock& b = s.block;
+  const GridGeometry& g = volume.geometry();
+  const double voxel_volume = g.spacing[0] * g.spacing[1] * g.spacing[2];
+  const double min_spacing = std::min({g.spacing[0], g.spacing[1], g.spacing[2]});
+  const double max_spacing = std::max({g.spacing[0], g.spacing[1], g.spacing[2]});
+
+  // Components; those below min_component become background before anything else sees them.
+  Components c = find_components(b);
+  std::vector<bool> is_dropped(c.voxels.size(), false);
+  for (std::size_t n = 0; n < c.voxels.size(); ++n) is_dropped[n] = c.voxels[n] < params.min_component;
+  for (std::size_t n = 0; n < b.subdomain.size(); ++n)
+    if (c.id[n] >= 0 && is_dropped[static_cast<std::size_t>(c.id[n])]) b.subdomain[n] = 0;
+
+  // Local thickness, as a morphological opening from two distance transforms: the interior E are
+  // voxels with no 6-neighbour of another label; a voxel farther than sqrt(3) voxels from E belongs
+  // to a part at most two voxels thick (a sheet, a vessel) that needs finer sizes to be found.
+  const std::vector<std::uint8_t> is_boundary = boundary_voxels(b);
+  const std::vector<std::int32_t> to_boundary = squared_distances(is_boundary, b.size, params.threads);
+  for (std::size_t n = 0; n < b.subdomain.size(); ++n) {
+    if (b.subdomain[n] == 0) continue;
+    const auto k = static_cast<std::size_t>(c.id[n]);
+    if (to_boundary[n] > c.depth[k]) c.depth[k] = to_boundary[n], c.deepest[k] = n;
+  }
+  std::vector<std::uint8_t> is_thin;
+  std::size_t thin_voxels = 0;
+  std::vector<std::size_t> thin_per_subdomain(s.label_of.size(), 0);
+  if (params.thin_sizing) {
+    std::vector<std::uint8_t> is_interior(b.subdomain.size(), 0);
+    for (std::size_t n = 0; n < b.subdomain.size(); ++n) is_interior[n] = b.subdomain[n] != 0 && !is_boundary[n];
+    const std::vector<std::int32_t> to_interior = squared_distances(is_interior, b.size, params.threads);
+    is_thin.assign(b.subdomain.size(), 0);
+    for (std::size_t n = 0; n < b.subdomain.size(); ++n) is_thin[n] = b.subdomain[n] != 0 && to_interior[n] > 3;
+    // Scattered thin voxels are the staircase of a segmentation's surface, not sheets or vessels:
+    // only thin parts of at least min_thin_part voxels (6-connected) get the finer sizes, which
+    // would otherwise multiply the tets of every tissue.
+    std::vector<std::size_t> part, stack;
+    const std::size_t sy = static_cast<std::size_t>(b.size[0]), sz = sy * static_cast<std::size_t>(b.size[1]);
+    for (std::size_t start = 0; start < is_thin.size(); ++start) {
+      if (is_thin[start] != 1) continue;
+      part.clear();
+      stack.assign(1, start);
+      is_thin[start] = 2;
+      while (!stack.empty()) {
+        const std::size_t n = stack.back();
+        stack.pop_back();
+        part.push_back(n);
+        for (const std::size_t m : {n - 1, n + 1, n - sy, n + sy, n - sz, n + sz})
+          if (is_thin[m] == 1) is_thin[m] = 2, stack.push_back(m);
+      }
+      const bool is_part = part.size() >= min_thin_part;
+      for (const std::size_t n : part) {
+        is_thin[n] = is_part ? 3 : 0;
+        if (is_part) ++thin_voxels, ++thin_per_subdomain[b.subdomain[n]];
+      }
+    }
+    for (auto& v : is_thin) v = v == 3;
+  }
+  if (thin_voxels > 0) {
+    // Sizes are looked up at the nearest voxel of points on and near the surface: the fine region
+    // reaches two voxels around the thin parts, into their neighbours and the background.
+    const std::vector<std::int32_t> to_thin = squared_distances(is_thin, b.size, params.threads);
+    b.is_fine.assign(b.subdomain.size(), 0);
+    for (std::size_t n = 0; n < b.subdomain.size(); ++n) b.is_fine[n] = to_thin[n] <= 4;
+  }
+
+  // Seeds: the deepest voxel of every component kept, and one thin voxel per 3x3x3 cell of thin parts.
+  std::vector<detail::CgalSeed> seeds;
+  auto local_of = [&](std::size_t n) {
+    const std::size_t sy = static_cast<std::size_t>(b.size[0]), sz = sy * static_cast<std::size_t>(b.size[1]);
+    return Vec3{static_cast<double>(n % sy) * b.spacing[0],
+                static_cast<double>((n / sy) % static_cast<std::size_t>(b.size[1])) * b.spacing[1],
+                static_cast<double>(n / sz) * b.spacing[2]};
+  };
+  for (std::size_t k = 0; k < c.voxels.size(); ++k)
+    if (!is_dropped[k])
+      seeds.push_back({local_of(c.deepest[k]), (std::sqrt(static_cast<double>(c.depth[k])) + 2) * max_spacing});
+  const std::size_t component_seeds = seeds.size();
+  if (thin_voxels > 0) {
+    std::set<std::array<int, 3>> cells;
+    for (std::size_t n = 0; n < is_thin.size(); ++n) {
+      if (!is_thin[n]) continue;
+      const Vec3 p = local_of(n);
+      const std::array<int, 3> cell{static_cast<int>(std::lround(p.x / b.spacing[0])) / 3,
+                                    static_cast<int>(std::lround(p.y / b.spacing[1])) / 3,
+                                    static_cast<int>(std::lround(p.z / b.spacing[2])) / 3};
+      if (cells.insert(cell).second) seeds.push_back({p, 3 * max_spacing, 0});
+    }
+  }
+  is_thin.clear();
+  is_thin.shrink_to_fit();
+  result.seeds = seeds.size();
+
+  detail::CgalCriteria criteria;
+  criteria.facet_angle = params.facet_angle;
+  criteria.facet_size = params.facet_size;
+  criteria.facet_distance = params.facet_distance;
+  criteria.cell_radius_edge = params.cell_radius_edge;
+  criteria.cell_size.assign(s.label_of.size(), params.cell_size);
+  for (std::size_t sub = 1; sub < s.label_of.size(); ++sub) {
+    const auto it = params.label_cell_size.find(s.label_of[sub]);
+    if (it != params.label_cell_size.end()) criteria.cell_size[sub] = it->second;
+  }
+  result.thin_size = thin_voxels > 0 ? (params.thin_size > 0 ? params.thin_size : min_spacing) : 0;
+  if (thin_voxels > 0) {
+    // Only the surface sampling is finer: a sheet is found once its two sides carry surface points;
+    // finer cells or a tighter distance there multiplied the tets (and Lloyd's time) several times.
+    criteria.fine_facet_size = std::min(params.facet_size, result.thin_size);
+    criteria.fine_facet_distance = params.facet_distance;
+    criteria.fine_cell_size = params.cell_size;
+  }
+  for (std::size_t n = component_seeds; n < seeds.size(); ++n) seeds[n].min_spacing = 0.7 * criteria.fine_facet_size;
+  result.surface_error = params.surface_error > 0 ? params.surface_error : min_spacing / 100;
+  double diagonal = 0;
+  for (std::size_t a = 0; a < 3; ++a) diagonal += std::pow((b.size[a] - 1) * b.spacing[a], 2);
+  criteria.relative_error_bound = 2 * result.surface_error / std::sqrt(diagonal);  // CGAL's is of the half diagonal
+
+  detail::CgalQualityPlan plan;
+  plan.lloyd_iterations = params.lloyd_iterations;
+  // The ladder walks the sliver bound up to the target (CGAL's bound 0 first: as far as it goes);
+  // no target means no perturbation and no exudation.
+  plan.perturb_bounds.clear();
+  if (params.min_dihedral > 0) {
+    for (const double bound : params.perturb_ladder)
+      if (bound < params.min_dihedral) plan.perturb_bounds.push_back(bound);
+    plan.perturb_bounds.push_back(params.min_dihedral);
+  }
+  plan.exude_bound = params.min_dihedral > 0 ? params.min_dihedral : -1;
+  plan.phase_time_limit = params.phase_time_limit;
+  result.prepare_seconds = seconds_since(prepare_start);
+
+  // Tries: the first that reaches the wanted angle ends them; otherwise the best one is kept.
+  CgalMesh best;
+  WorldMesh best_world;
+  for (int t = 0; t < params.tries; ++t) {
+    const auto start = std::chrono::steady_clock::now();
+    MeshTry mesh_try;
+    mesh_try.seed = params.seed + static_cast<unsigned>(t);
+    CgalMesh m = detail::cgal_mesh_labels(b, criteria, seeds, plan, mesh_try.seed);
+    WorldMesh w = to_world(m, s, g);
+    mesh_try.min_dihedral = w.min_dihedral;
+    mesh_try.tets = m.tets.size();
+    for (const auto& phase : m.phases) mesh_try.phases.push_back({phase.name, phase.seconds});
+    mesh_try.seconds = seconds_since(start);
+    result.tries.push_back(mesh_try);
+    const bool is_better = t == 0 || (!m.tets.empty() && (best.tets.empty() || w.min_dihedral > best_world.min_dihedral));
+    if (is_better) {
+      best = std::move(m);
+      best_world = std::move(w);
+      result.best_try = static_cast<std::size_t>(t);
+    }
+    if (!best.tets.empty() && best_world.min_dihedral >= params.min_dihedral) break;
+  }
+  if (best.tets.empty()) throw ProcessingError("CGAL Mesh_3 produced no tetrahedron", {name});
+  result.initial_points = best.initial_points;
+
+  // The mesh: labels as region attributes, faces into the mesh for TetGen's .face.
+  TetMesh& mesh = result.mesh;
+  mesh.points = std::move(best_world.points);
+  mesh.tets = std::move(best_world.tets);
+  mesh.n_tet_attributes = 1;
+  mesh.tet_attributes.reserve(mesh.tets.size());
+  for (const int sub : best.tet_subdomain) mesh.tet_attributes.push_back(s.label_of[static_cast<std::size_t>(sub)]);
+
+  // Boundary: outward from the larger label of the two sides.
+  SurfaceMesh& surface = result.boundary;
+  std::vector<int> surface_index(mesh.points.size(), -1);
+  for (std::size_t f = 0; f < best.facets.size(); ++f) {
+    std::array<int, 3> t = best.facets[f];
+    std::int32_t inner = s.label_of[static_cast<std::size_t>(best.facet_inner[f])];
+    std::int32_t outer = s.label_of[static_cast<std::size_t>(best.facet_outer[f])];
+    bool is_flipped = best_world.is_mirrored;
+    if (best.facet_outer[f] != 0 && outer > inner) std::swap(inner, outer), is_flipped = !is_flipped;
+    if (is_flipped) std::swap(t[1], t[2]);
+    mesh.faces.push_back({t[0], t[2], t[1]});  // TetGen's: normal into the region
+    mesh.face_marker.push_back(inner);
+    for (int& v : t) {
+      int& index = surface_index[static_cast<std::size_t>(v)];
+      if (index < 0) {
+        index = static_cast<int>(surface.points.size());
+        surface.points.push_back(mesh.points[static_cast<std::size_t>(v)]);
+      }
+      v = index;
+    }
+    surface.triangles.push_back(t);
+    surface.region.push_back(inner);
+    surface.region2.push_back(outer);
+  }
+
+  // Components meshed: some tet of the label has its centroid in one of the component's voxels.
+  std::vector<bool> is_meshed(c.voxels.size(), false);
+  for (std::size_t t = 0; t < best.tets.size(); ++t) {
+    Vec3 centroid;
+    for (const int v : best.tets[t]) centroid = centroid + 0.25 * best.points[static_cast<std::size_t>(v)];
+    const int i = static_cast<int>(std::lround(centroid.x / b.spacing[0]));
+    const int j = static_cast<int>(std::lround(centroid.y / b.spacing[1]));
+    const int k = static_cast<int>(std::lround(centroid.z / b.spacing[2]));
+    if (i < 0 || j < 0 || k < 0 || i >= b.size[0] || j >= b.size[1] || k >= b.size[2]) continue;
+    const std::int32_t id = c.id[offset_of(b.size, i, j, k)];
+    if (id >= 0 && c.subdomain[static_cast<std::size_t>(id)] == best.tet_subdomain[t]) is_meshed[static_cast<std::size_t>(id)] = true;
+  }
+
+  result.labels.resize(s.label_of.size() - 1);
+  for (std::size_t sub = 1; sub < s.label_of.size(); ++sub) {
+    LabelSummary& l = result.labels[sub - 1];
+    l.label = s.label_of[sub];
+    l.voxels = s.voxels[sub];
+    l.voxel_volume = static_cast<double>(l.voxels) * voxel_volume;
+    l.thin_voxels = thin_per_subdomain[sub];
+  }
+  for (std::size_t k = 0; k < c.voxels.size(); ++k) {
+    LabelComponent comp;
+    const auto sub = static_cast<std::size_t>(c.subdomain[k]);
+    comp.label = s.label_of[sub];
+    comp.voxels = c.voxels[k];
+    const double n = static_cast<double>(c.voxels[k]);
+    comp.position = g.to_world(c.index_sum[k][0] / n + s.first[0], c.index_sum[k][1] / n + s.first[1],
+                               c.index_sum[k][2] / n + s.first[2]);
+    comp.is_dropped = is_dropped[k];
+    comp.is_meshed = is_meshed[k];
+    LabelSummary& l = result.labels[sub - 1];
+    ++l.components;
+    if (comp.is_dropped) ++l.components_dropped;
+    if (comp.is_meshed) ++l.components_meshed;
+    result.components.push_back(comp);
+  }
+  for (std::size_t t = 0; t < mesh.tets.size(); ++t) {
+    LabelSummary& l = result.labels[static_cast<std::size_t>(best.tet_subdomain[t]) - 1];
+    ++l.tets;
+    const auto& q = mesh.tets[t];
+    const Vec3 a = mesh.points[static_cast<std::size_t>(q[0])];
+    l.volume += dot(cross(mesh.points[static_cast<std::size_t>(q[1])] - a, mesh.points[static_cast<std::size_t>(q[2])] - a),
+                    mesh.points[static_cast<std::size_t>(q[3])] - a) / 6;
+  }
+  return result;
+}
+
+}  // namespace core

@@ -1,0 +1,111 @@
+#pragma once
+//! \file Tetrahedral meshes straight from a label volume (vol2tet): CGAL Mesh_3 on the labelled image,
+//! every connected component seeded, finer sizes on thin parts, and a quality phase (Lloyd,
+//! sliver perturbation, exudation) retried with other seeds until a minimum dihedral angle is met.
+//!
+//! The domain is CGAL's labelled-image domain: at a point, of the labels of the 8 voxels around it,
+//! the one with the largest trilinear indicator; its boundary lies where two indicators are equal,
+//! halfway between voxel centres as a marching-cubes surface of each label. Everything is in the
+//! world frame of the volume (mm); the lattice is meshed in its own axes and mapped through the
+//! grid's direction cosines, which keeps angles when they are orthonormal (as DICOM's are).
+
+#include <cstddef>
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "libcore/geometry/vec3.h"
+#include "libcore/surface/surface_mesh.h"
+#include "libcore/tetmesh/tet_mesh.h"
+#include "libcore/volume/volume.h"
+
+namespace core {
+
+struct LabelMeshParams {
+  //! Labels to mesh (labels volumes); empty = every label present. A mask (image of 0/255) is label 1.
+  std::vector<std::int32_t> labels;
+  double facet_angle = 30;         //!< lower bound on surface triangle angles, degrees (<= 30 terminates)
+  double facet_size = 2;           //!< upper bound on surface Delaunay ball radii, mm
+  double facet_distance = 0.5;     //!< upper bound on surface triangle to surface distance, mm
+  double cell_radius_edge = 1.414;  //!< upper bound on circumradius / shortest edge
+  double cell_size = 3;            //!< upper bound on tet circumradii, mm
+  std::map<std::int32_t, double> label_cell_size;  //!< per-label cell_size, mm
+  double min_dihedral = 20;   //!< wanted minimum dihedral angle, degrees: perturbation and exudation aim at it
+  int tries = 8;              //!< runs with seeds seed, seed+1, ... until min_dihedral is met; the best is kept
+  unsigned seed = 0;
+  int lloyd_iterations = 20;  //!< 0 = no Lloyd smoothing
+  //! Sliver bounds of the perturbation passes, degrees, in order (0 = CGAL's "as far as it goes");
+  //! bounds above min_dihedral are skipped, and min_dihedral closes the ladder.
+  std::vector<double> perturb_ladder{0, 15, 18};
+  double phase_time_limit = 0;  //!< seconds per optimisation phase of one try, 0 = none
+  std::size_t min_component = 0;  //!< components of fewer voxels are dropped on purpose (reported)
+  bool thin_sizing = true;        //!< finer sizes where parts are 1-2 voxels thick
+  double thin_size = 0;           //!< facet and cell size there, mm; 0 = the smallest voxel spacing
+  double surface_error = 0;       //!< error of surface points, mm; 0 = 1/100 of the smallest spacing
+  int threads = 1;                //!< distance transforms only; the mesher is sequential
+};
+
+//! A 6-connected component of one label's voxels.
+struct LabelComponent {
+  std::int32_t label = 0;
+  std::size_t voxels = 0;
+  Vec3 position;          //!< centroid of its voxel centres, world mm
+  bool is_dropped = false;  //!< below min_component
+  bool is_meshed = false;   //!< some tet of the label has its centroid in one of its voxels
+};
+
+struct LabelSummary {
+  std::int32_t label = 0;
+  std::size_t voxels = 0;
+  std::size_t components = 0, components_meshed = 0, components_dropped = 0;
+  std::size_t thin_voxels = 0;  //!< voxels of parts 1-2 voxels thick
+  std::size_t tets = 0;
+  double volume = 0;        //!< of its tets, mm^3
+  double voxel_volume = 0;  //!< voxels times the voxel volume, mm^3
+};
+
+struct MeshPhase {
+  std::string name;
+  double seconds = 0;
+};
+
+struct MeshTry {
+  unsigned seed = 0;
+  double min_dihedral = 0;  //!< degrees
+  std::size_t tets = 0;
+  double seconds = 0;
+  std::vector<MeshPhase> phases;
+};
+
+struct LabelMeshResult {
+  //! Points, positive tets with attribute 0 = label, boundary and interface faces (marker = label of
+  //! the side the face's normal enters, normals into the mesh as TetGen writes them).
+  TetMesh mesh;
+  //! Boundary and interface triangles, each once, outward from `region` (the larger label of the two
+  //! sides) towards `region2` (the other label, 0 = outside).
+  SurfaceMesh boundary;
+  std::vector<LabelSummary> labels;
+  std::vector<LabelComponent> components;  //!< every component, in label then voxel order
+  std::vector<MeshTry> tries;
+  std::size_t best_try = 0;
+  std::size_t seeds = 0;           //!< seed points (components and thin parts)
+  std::size_t initial_points = 0;  //!< surface points of the best try before refinement
+  double surface_error = 0;        //!< mm, as used
+  double thin_size = 0;            //!< mm, as used (0 when nothing is thin or thin sizing is off)
+  double prepare_seconds = 0;      //!< components, thickness field, seeds
+  bool is_mask = false;
+};
+
+//! \brief Meshes the selected labels of `volume` as one conforming mesh.
+//! \param name the input's name for error messages
+//! \throw InputError for a volume that holds neither labels nor a 0/255 mask, a label not present
+//!   (listing those present), more than 255 labels, or nothing left to mesh
+//! \throw UsageError for sizes or angles out of range
+//! \throw ProcessingError when CGAL fails or gives no tet
+LabelMeshResult mesh_labels(const Volume& volume, const LabelMeshParams& params, const std::string& name);
+
+//! "3, 5, 14" (or "none").
+std::string labels_present_text(const Volume& volume);
+
+}  // namespace core

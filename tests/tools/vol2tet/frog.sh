@@ -1,0 +1,13 @@
+# The frog's spleen (label 14): the target angle is reached, every component meshed, counts reported.
+. "$(dirname "$0")/../lib.sh"
+FROG="${MEDMESH_SHARED:-}/data/frog/frogtissue.mhd"
+[ -n "${MEDMESH_SHARED:-}" ] && [ -f "$FROG" ] || skip "no frog data (../shared/data/frog)"
+dcm2vol "$FROG" -o frog.vdb -q
+vol2tet frog.vdb --label 14 -o spleen --json >spleen.json
+[ "$(json spleen.json "j['min_dihedral']['min'] >= 20 and j['inverted'] == 0")" = True ] ||
+  fail "spleen: min dihedral $(json spleen.json "j['min_dihedral']") after $(json spleen.json "j['tries']") tries"
+[ "$(json spleen.json "j['labels']['14']['components'] == j['labels']['14']['components_meshed'] and j['components_lost'] == 0")" = True ] ||
+  fail "spleen: components $(json spleen.json "j['labels']['14']")"
+near "$(json spleen.json "j['labels']['14']['volume'] / j['labels']['14']['voxel_volume']")" 1 0.05 ||
+  fail "spleen: volume $(json spleen.json "j['labels']['14']")"
+echo "spleen: $(json spleen.json "j['tets']") tets, min dihedral $(json spleen.json "round(j['min_dihedral']['min'], 2)"), $(json spleen.json "j['tries']") tries, $(json spleen.json "round(j['timing']['mesh'], 1)") s"

@@ -1,0 +1,18 @@
+# A sheet two voxels thick (a 2-slice lung sheet in small): every voxel of it is found thin, and the
+# finer surface sampling there brings the boundary closer to the label's marching-cubes surface
+# (hausdorff against vol2surf) than without it. Quality phase off to stay fast.
+. "$(dirname "$0")/../lib.sh"
+"$PY" "$(dirname "$0")/volumes.py" sheet sheet.mha
+dcm2vol sheet.mha --labels -o sheet.vdb -q
+vol2surf sheet.vdb --label 4 -o mc.ply -q
+vol2tet sheet.vdb --label 4 -o thin --min-dihedral 0 --lloyd 0 --json >thin.json
+vol2tet sheet.vdb --label 4 -o plain --no-thin --min-dihedral 0 --lloyd 0 --json >plain.json
+[ "$(json thin.json "(j['labels']['4']['thin_voxels'], j['criteria']['thin_size'])")" = "(1800, 1.0)" ] ||
+  fail "thin voxels $(json thin.json "j['labels']['4']['thin_voxels']"), expected the 30 x 30 x 2 of the sheet"
+[ "$(json plain.json "j['labels']['4']['thin_voxels']")" = 0 ] || fail "--no-thin"
+hausdorff thin.surf.ply mc.ply --json >h_thin.json
+hausdorff plain.surf.ply mc.ply --json >h_plain.json
+thin_max=$(json h_thin.json "j['symmetric']['max']"); plain_max=$(json h_plain.json "j['symmetric']['max']")
+[ "$(json h_thin.json "j['symmetric']['max'] < 0.5 and j['symmetric']['max'] < $plain_max")" = True ] ||
+  fail "Hausdorff max with thin sizing $thin_max mm, without $plain_max mm"
+echo "sheet: Hausdorff max $thin_max mm with thin sizing, $plain_max mm without"

@@ -1,0 +1,292 @@
+// vol2tet: tetrahedral meshes straight from a label volume (CGAL Mesh_3 on the labelled image), every
+// component seeded, thin parts refined, and a minimum dihedral angle reached by Lloyd, perturbation
+// and exudation, retried with other seeds.
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "formats/mesh_io.h"
+#include "formats/ply.h"
+#include "formats/tetgen.h"
+#include "formats/vdb.h"
+#include "formats/vtk_legacy.h"
+#include "libcore/cli/tool_main.h"
+#include "libcore/errors.h"
+#include "libcore/io/atomic_output.h"
+#include "libcore/io/log.h"
+#include "libcore/tetmesh/label_mesher.h"
+#include "libcore/tetmesh/quality_report.h"
+#include "libcore/tetmesh/tet_quality.h"
+#include "libcore/util/peak_memory.h"
+#include "libcore/volume/volume.h"
+
+namespace {
+
+core::cli::Spec spec() {
+  return core::cli::Spec("vol2tet", "tetrahedral mesh straight from a label volume (CGAL Mesh_3), at a minimum dihedral angle")
+      .input("input", "volume (.vdb, '-' = stdin): a 'labels' grid (dcm2vol), or a 0/255 mask (volseg) as label 1")
+      .output("basename of the outputs OUT.node, OUT.ele, OUT.face (boundary and interface faces, normals into the "
+              "mesh, marker = label), OUT.vtk and OUT.surf.ply (the boundary, per-face region/region2)")
+      .list("label", "label to mesh, repeatable or comma-separated (default: the only label of the volume)")
+      .flag("all-labels", "mesh every label of the volume as one conforming mesh (region attribute = label)")
+      .option("facet-angle", 30.0, "lower bound on surface triangle angles, degrees (at most 30)", core::cli::in_range(0, 30))
+      .option("facet-size", 2.0, "upper bound on surface Delaunay ball radii, mm")
+      .option("facet-distance", 0.5, "upper bound on the distance of surface triangles to the label boundary, mm")
+      .option("cell-radius-edge", 1.414, "upper bound on tet circumradius / shortest edge", core::cli::at_least(1))
+      .list("cell-size", "upper bound on tet circumradii, mm (default 3); L=S sets it for label L, repeatable")
+      .option("min-dihedral", 20.0, "wanted minimum dihedral angle, degrees: perturbation and exudation aim at it",
+              core::cli::in_range(0, 60))
+      .option("tries", 8, "runs with seeds --seed, --seed+1, ... until --min-dihedral is met; the best is kept",
+              core::cli::at_least(1))
+      .option("seed", 0, "first seed (the initial surface points' ray directions)", core::cli::at_least(0))
+      .option("perturb", "0,15,18", "sliver bounds of the perturbation passes before the last one at --min-dihedral, "
+                                    "degrees, comma-separated (0 = as far as it goes; '' = only the last)")
+      .option("lloyd", 20, "Lloyd smoothing iterations (0 = none)", core::cli::at_least(0))
+      .option("time-limit", 0.0, "seconds per optimisation phase of a try (0 = none); a limit makes the result depend "
+                                 "on the machine's speed", core::cli::at_least(0))
+      .option("min-component", 0, "drop connected components (6-connected) of fewer voxels, reported as dropped",
+              core::cli::at_least(0))
+      .option("thin-size", 0.0, "facet and cell size on parts 1-2 voxels thick, mm (0 = the smallest voxel spacing)",
+              core::cli::at_least(0))
+      .flag("no-thin", "no finer sizes on thin parts")
+      .option("surface-error", 0.0, "error of surface points, mm (0 = 1/100 of the smallest voxel spacing)",
+              core::cli::at_least(0))
+      .flag("no-vtk", "do not write OUT.vtk")
+      .flag("ascii", "write OUT.vtk and OUT.surf.ply as ASCII instead of binary")
+      .example("vol2tet frog.vdb --label 14 -o spleen")
+      .example("vol2tet frog.vdb --all-labels --cell-size 4 --cell-size 11=2 -o frog --json")
+      .example("vol2tet mask.vdb -o tissue --min-dihedral 15 --tries 3");
+}
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+std::string output_basename(const std::string& output) {
+  if (output == "-") throw core::UsageError("-o names a basename for several files; stdout cannot hold them");
+  for (const char* ext : {".node", ".ele", ".face", ".vtk"})
+    if (formats::extension_of(output) == ext) return output.substr(0, output.size() - std::string(ext).size());
+  return output;
+}
+
+double parse_size(const std::string& option, const std::string& text) {
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !std::isfinite(value))
+    throw core::UsageError("--" + option + " wants a number, got '" + text + "'");
+  if (value <= 0) throw core::UsageError("--" + option + " must be a positive number of millimetres, got '" + text + "'");
+  return value;
+}
+
+std::int32_t parse_label(const std::string& text) {
+  char* end = nullptr;
+  const long value = std::strtol(text.c_str(), &end, 10);
+  if (text.empty() || *end != '\0' || value < INT32_MIN || value > INT32_MAX)
+    throw core::UsageError("--label wants a whole number, got '" + text + "'");
+  if (value == 0) throw core::UsageError("--label 0 is the background, not a label");
+  return static_cast<std::int32_t>(value);
+}
+
+std::vector<std::string> split_commas(const std::string& text) {
+  std::vector<std::string> items;
+  if (text.empty()) return items;
+  std::size_t start = 0;
+  while (true) {
+    const auto comma = text.find(',', start);
+    items.push_back(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    if (comma == std::string::npos) return items;
+    start = comma + 1;
+  }
+}
+
+core::LabelMeshParams mesh_params(const core::cli::Args& args, const core::Volume& volume, const std::string& where) {
+  core::LabelMeshParams p;
+  p.facet_angle = args.get<double>("facet-angle");
+  if (p.facet_angle <= 0) throw core::UsageError("--facet-angle must be in (0, 30] degrees");
+  for (const char* name : {"facet-size", "facet-distance"}) {
+    const double value = args.get<double>(name);
+    if (!(value > 0)) throw core::UsageError(std::string("--") + name + " must be a positive number of millimetres");
+  }
+  p.facet_size = args.get<double>("facet-size");
+  p.facet_distance = args.get<double>("facet-distance");
+  p.cell_radius_edge = args.get<double>("cell-radius-edge");
+  for (const std::string& item : args.list("cell-size")) {
+    const auto eq = item.find('=');
+    if (eq == std::string::npos) {
+      p.cell_size = parse_size("cell-size", item);
+    } else {
+      p.label_cell_size[parse_label(item.substr(0, eq))] = parse_size("cell-size", item.substr(eq + 1));
+    }
+  }
+  p.min_dihedral = args.get<double>("min-dihedral");
+  p.tries = args.get<int>("tries");
+  p.seed = static_cast<unsigned>(args.get<int>("seed"));
+  p.lloyd_iterations = args.get<int>("lloyd");
+  p.perturb_ladder.clear();
+  for (const std::string& item : split_commas(args.get<std::string>("perturb"))) {
+    char* end = nullptr;
+    const double bound = std::strtod(item.c_str(), &end);
+    if (item.empty() || *end != '\0' || !(bound >= 0 && bound < 70))
+      throw core::UsageError("--perturb wants angles in [0, 70) separated by commas, got '" + item + "'");
+    p.perturb_ladder.push_back(bound);
+  }
+  p.phase_time_limit = args.get<double>("time-limit");
+  p.min_component = static_cast<std::size_t>(args.get<int>("min-component"));
+  p.thin_sizing = !args.flag("no-thin");
+  p.thin_size = args.get<double>("thin-size");
+  p.surface_error = args.get<double>("surface-error");
+  p.threads = args.threads();
+
+  std::vector<std::string> items;
+  for (const std::string& given : args.list("label"))
+    for (const std::string& item : split_commas(given)) items.push_back(item);
+  for (const std::string& item : items) p.labels.push_back(parse_label(item));
+  if (args.flag("all-labels") && !p.labels.empty()) throw core::UsageError("--all-labels and --label exclude each other");
+  if (volume.kind() == core::VolumeKind::labels && p.labels.empty() && !args.flag("all-labels")) {
+    const auto counts = volume.label_counts();
+    if (counts.size() > 1)
+      throw core::UsageError("a volume of several labels needs --label or --all-labels (labels present: " +
+                                 core::labels_present_text(volume) + ")",
+                             {where});
+  }
+  return p;
+}
+
+nlohmann::json write_outputs(const core::cli::Args& args, const core::LabelMeshResult& result, const std::string& basename) {
+  core::io::OutputSet outputs;
+  formats::TetgenWriteOptions tetgen;
+  tetgen.provenance = args.provenance();
+  tetgen.first_index = 1;
+  formats::write_tetgen_mesh(result.mesh, basename, outputs, tetgen);
+  nlohmann::json written = {basename + ".node", basename + ".ele", basename + ".face"};
+  if (!args.flag("no-vtk")) {
+    formats::VtkWriteOptions vtk;
+    vtk.is_binary = !args.flag("ascii");
+    vtk.provenance = args.provenance();
+    formats::write_vtk_tets(result.mesh, outputs.add(basename + ".vtk", vtk.is_binary).stream(), vtk);
+    written.push_back(basename + ".vtk");
+  }
+  formats::PlyWriteOptions ply;
+  ply.is_ascii = args.flag("ascii");
+  ply.provenance = args.provenance();
+  formats::write_ply(result.boundary, outputs.add(basename + ".surf.ply", !ply.is_ascii).stream(), ply);
+  outputs.commit_all();
+  written.push_back(basename + ".surf.ply");
+  return written;
+}
+
+nlohmann::json statistic(const core::Statistic& s) { return {{"min", s.min}, {"mean", s.mean}, {"max", s.max}}; }
+
+void run(const core::cli::Args& args, core::cli::Report& report) {
+  const std::string& input = args.input();
+  const std::string where = input == "-" ? "stdin" : input;
+  const std::string basename = output_basename(args.output());
+  nlohmann::json timing;
+  auto start = std::chrono::steady_clock::now();
+  const core::Volume volume = formats::read_vdb(input);
+  timing["read"] = seconds_since(start);
+  const core::LabelMeshParams params = mesh_params(args, volume, where);
+
+  start = std::chrono::steady_clock::now();
+  const core::LabelMeshResult result = core::mesh_labels(volume, params, where);
+  const double mesh_seconds = seconds_since(start);
+  timing["prepare"] = result.prepare_seconds;
+  nlohmann::json phases = nlohmann::json::object();
+  for (const auto& t : result.tries)
+    for (const auto& phase : t.phases) phases[phase.name] = phases.value(phase.name, 0.0) + phase.seconds;
+  timing["mesh_phases"] = phases;
+  timing["mesh"] = mesh_seconds;
+
+  start = std::chrono::steady_clock::now();
+  core::QualityOptions quality_options;
+  quality_options.threads = args.threads();
+  quality_options.with_face_angles = false;
+  const core::QualityReport quality = core::measure_quality(result.mesh, quality_options);
+  timing["quality"] = seconds_since(start);
+  start = std::chrono::steady_clock::now();
+  const nlohmann::json written = write_outputs(args, result, basename);
+  timing["write"] = seconds_since(start);
+
+  nlohmann::json labels = nlohmann::json::object();
+  std::size_t lost = 0;
+  for (const auto& l : result.labels) {
+    nlohmann::json lost_parts = nlohmann::json::array(), dropped = nlohmann::json::array();
+    for (const auto& c : result.components) {
+      if (c.label != l.label || c.is_meshed) continue;
+      const nlohmann::json part = {{"voxels", c.voxels}, {"position", {c.position.x, c.position.y, c.position.z}}};
+      if (c.is_dropped) {
+        dropped.push_back(part);
+        continue;
+      }
+      lost_parts.push_back(part);
+      ++lost;
+      core::log::warn("label " + std::to_string(l.label) + ": a component of " + std::to_string(c.voxels) +
+                      " voxels at (" + core::cli::format_number(c.position.x, 4) + ", " +
+                      core::cli::format_number(c.position.y, 4) + ", " + core::cli::format_number(c.position.z, 4) +
+                      ") mm was not meshed (" + where + ")");
+    }
+    labels[std::to_string(l.label)] = {{"voxels", l.voxels},
+                                       {"components", l.components},
+                                       {"components_meshed", l.components_meshed},
+                                       {"components_dropped", l.components_dropped},
+                                       {"components_lost", lost_parts},
+                                       {"dropped", dropped},
+                                       {"thin_voxels", l.thin_voxels},
+                                       {"tets", l.tets},
+                                       {"volume", l.volume},
+                                       {"voxel_volume", l.voxel_volume}};
+  }
+  nlohmann::json tries = nlohmann::json::array();
+  for (const auto& t : result.tries) {
+    nlohmann::json p = nlohmann::json::object();
+    for (const auto& phase : t.phases) p[phase.name] = phase.seconds;
+    tries.push_back({{"seed", t.seed}, {"min_dihedral", t.min_dihedral}, {"tets", t.tets}, {"seconds", t.seconds}, {"phases", p}});
+  }
+  const core::MeshTry& best = result.tries[result.best_try];
+  if (best.min_dihedral < params.min_dihedral)
+    core::log::warn("minimum dihedral angle " + core::cli::format_number(best.min_dihedral, 4) + " deg after " +
+                    std::to_string(result.tries.size()) + " tries, below --min-dihedral " +
+                    core::cli::format_number(params.min_dihedral) + " (" + where + ")");
+
+  report.add("input", where);
+  report.add("mask", result.is_mask);
+  report.add("criteria", nlohmann::json{{"facet_angle", params.facet_angle},
+                                        {"facet_size", params.facet_size},
+                                        {"facet_distance", params.facet_distance},
+                                        {"cell_radius_edge", params.cell_radius_edge},
+                                        {"cell_size", params.cell_size},
+                                        {"surface_error", result.surface_error},
+                                        {"thin_size", result.thin_size}});
+  report.add("points", result.mesh.n_points());
+  report.add("tets", result.mesh.n_tets());
+  report.add("faces", result.mesh.faces.size());
+  report.add("surface_triangles", result.boundary.n_triangles());
+  report.add("min_dihedral_target", params.min_dihedral);
+  report.add("min_dihedral_achieved", best.min_dihedral);
+  report.add("tries", result.tries.size());
+  report.add("seed", best.seed);
+  report.add("try_results", tries);
+  report.add("seeds", result.seeds);
+  report.add("initial_points", result.initial_points);
+  report.add("labels", labels);
+  report.add("components_lost", lost);
+  report.add("min_dihedral", statistic(quality.min_dihedral));
+  report.add("max_dihedral", statistic(quality.max_dihedral));
+  report.add("alpha", statistic(quality.alpha));
+  report.add("beta", statistic(quality.beta));
+  report.add("radius_edge", statistic(quality.radius_edge));
+  report.add("volume", quality.total_volume);
+  report.add("inverted", quality.inverted);
+  report.add("degenerate", quality.degenerate);
+  report.add("timing", timing);
+  report.add("seconds", seconds_since(start) + mesh_seconds + timing["read"].get<double>());
+  report.add("peak_memory_kb", core::peak_memory_bytes() / 1024);
+  report.add("outputs", written);
+}
+
+}  // namespace
+
+CORE_TOOL_MAIN(spec, run)

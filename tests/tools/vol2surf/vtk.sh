@@ -1,7 +1,8 @@
 # VTK's marching cubes on the same data, spacing and origin as the reference: the surfaces within
 # 1e-4 mm of each other (symmetric Hausdorff, by our hausdorff on VTK's surface written as PLY), the
 # vertex sets too, and the triangle counts within 1 %, for a smooth image (vtkMarchingCubes,
-# vtkFlyingEdges3D) and for one label of a label map (vtkDiscreteFlyingEdges3D).
+# vtkFlyingEdges3D, and vtkContourFilter as the thesis used it) and for one label of a label map
+# (vtkDiscreteFlyingEdges3D).
 . "$(dirname "$0")/../lib.sh"
 require_python_module vtk
 require_python_module scipy
@@ -19,7 +20,8 @@ from vtk.util import numpy_support as ns
 from scipy.spatial import cKDTree
 volume, surface, filter_name, value, theirs_ply = sys.argv[1], sys.argv[2], sys.argv[3], float(sys.argv[4]), sys.argv[5]
 reader = vtk.vtkMetaImageReader(); reader.SetFileName(volume); reader.Update()
-f = {"mc": vtk.vtkMarchingCubes, "fe": vtk.vtkFlyingEdges3D, "dfe": vtk.vtkDiscreteFlyingEdges3D}[filter_name]()
+f = {"mc": vtk.vtkMarchingCubes, "fe": vtk.vtkFlyingEdges3D, "dfe": vtk.vtkDiscreteFlyingEdges3D,
+     "cf": vtk.vtkContourFilter}[filter_name]()  # cf: the thesis' filter
 f.SetInputConnection(reader.GetOutputPort()); f.SetValue(0, value); f.Update()
 w = vtk.vtkPLYWriter(); w.SetInputConnection(f.GetOutputPort()); w.SetFileTypeToBinary(); w.SetFileName(theirs_ply); w.Write()
 theirs = ns.vtk_to_numpy(f.GetOutput().GetPoints().GetData()).astype(float)
@@ -40,4 +42,5 @@ check() {  # VOLUME SURFACE FILTER VALUE WHAT
 }
 check field.mha field.ply mc 37.3 "smooth image at 37.3"
 check field.mha field.ply fe 37.3 "smooth image at 37.3"
+check field.mha field.ply cf 37.3 "smooth image at 37.3"
 check spheres.mha label3.ply dfe 3 "label 3"

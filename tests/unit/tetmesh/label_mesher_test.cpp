@@ -1,0 +1,165 @@
+// The labelled-image domain function against hand-computed trilinear indicators, and the label mesher
+// on small volumes: determinism per seed, a mirrored (left-handed) grid, labels and thin parts.
+
+#include "libcore/tetmesh/label_mesher.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "libcore/errors.h"
+#include "libcore/tetmesh/label_mesh_cgal.h"
+#include "libcore/tetmesh/tet_quality.h"
+#include "tests/unit/volume/volume_builders.h"
+
+namespace {
+
+core::detail::LabelBlock block_of(std::array<int, 3> size, std::vector<std::uint8_t> values) {
+  core::detail::LabelBlock b;
+  b.size = size;
+  b.spacing = {1, 1, 1};
+  b.subdomain = std::move(values);
+  return b;
+}
+
+TEST(SubdomainAt, VoxelCentresGiveTheirLabel) {
+  // 3 x 3 x 3, label = 1 + (i + j + k) % 2 inside, corners included
+  std::vector<std::uint8_t> v(27);
+  for (int n = 0; n < 27; ++n) v[static_cast<std::size_t>(n)] = static_cast<std::uint8_t>(1 + (n % 3 + n / 3 % 3 + n / 9) % 2);
+  const auto b = block_of({3, 3, 3}, v);
+  EXPECT_EQ(core::detail::subdomain_at(b, {1, 1, 1}), 1 + 3 % 2);
+  EXPECT_EQ(core::detail::subdomain_at(b, {0.0, 0.0, 0.0}), 1);
+  EXPECT_EQ(core::detail::subdomain_at(b, {0.1, 0.0, 0.0}), 1);   // 0.9 of label 1 against 0.1 of label 2
+  EXPECT_EQ(core::detail::subdomain_at(b, {0.6, 0.0, 0.0}), 2);
+}
+
+TEST(SubdomainAt, LargestTrilinearIndicatorWins) {
+  // 2 x 2 x 2: label 1 at (0,0,0) only, label 2 at (1,1,1) only, 0 elsewhere.
+  std::vector<std::uint8_t> v(8, 0);
+  v[0] = 1;
+  v[7] = 2;
+  const auto b = block_of({2, 2, 2}, v);
+  // At (0.2, 0.2, 0.2): label 1 has 0.8^3 = 0.512; background the 6 mixed corners, 1 - 0.512 - 0.008 = 0.48.
+  EXPECT_EQ(core::detail::subdomain_at(b, {0.2, 0.2, 0.2}), 1);
+  // At (0.25, 0.25, 0.25): 0.421875 for label 1 against 0.5625 for the background.
+  EXPECT_EQ(core::detail::subdomain_at(b, {0.25, 0.25, 0.25}), 0);
+  EXPECT_EQ(core::detail::subdomain_at(b, {0.85, 0.85, 0.85}), 2);  // 0.614 against 0.383
+  // the centre: 1/8 each for 1 and 2, 6/8 for the background
+  EXPECT_EQ(core::detail::subdomain_at(b, {0.5, 0.5, 0.5}), 0);
+}
+
+TEST(SubdomainAt, OutsideTheBlockIsBackground) {
+  const auto b = block_of({2, 2, 2}, std::vector<std::uint8_t>(8, 1));
+  EXPECT_EQ(core::detail::subdomain_at(b, {0.5, 0.5, 0.5}), 1);
+  EXPECT_EQ(core::detail::subdomain_at(b, {-0.01, 0.5, 0.5}), 0);
+  EXPECT_EQ(core::detail::subdomain_at(b, {0.5, 1.01, 0.5}), 0);
+  EXPECT_EQ(core::detail::subdomain_at(b, {0.5, 0.5, std::nan("")}), 0);
+}
+
+core::LabelMeshParams fast_params() {
+  core::LabelMeshParams p;
+  p.facet_size = 1.5;
+  p.cell_size = 2;
+  p.min_dihedral = 12;
+  p.tries = 1;
+  p.lloyd_iterations = 0;
+  return p;
+}
+
+core::Volume ball(const core::GridGeometry& g, double r, std::int32_t value) {
+  return test::label_volume(g, [&](int i, int j, int k) {
+    return std::hypot(i - 5.3, j - 5.1, k - 4.8) <= r ? value : 0;
+  });
+}
+
+double total_volume(const core::TetMesh& m) {
+  double v = 0;
+  for (const auto& t : m.tets)
+    v += core::tet_metrics(m.points[static_cast<std::size_t>(t[0])], m.points[static_cast<std::size_t>(t[1])],
+                           m.points[static_cast<std::size_t>(t[2])], m.points[static_cast<std::size_t>(t[3])])
+             .volume;
+  return v;
+}
+
+TEST(MeshLabels, SameSeedSameMeshOtherSeedOtherMesh) {
+  const core::Volume v = ball(test::geometry_of({11, 11, 10}), 3.5, 7);
+  const core::LabelMeshResult a = core::mesh_labels(v, fast_params(), "ball");
+  const core::LabelMeshResult b = core::mesh_labels(v, fast_params(), "ball");
+  ASSERT_GT(a.mesh.n_tets(), 20u);
+  EXPECT_EQ(a.mesh.points.size(), b.mesh.points.size());
+  EXPECT_EQ(a.mesh.tets, b.mesh.tets);
+  for (std::size_t n = 0; n < a.mesh.points.size(); ++n) ASSERT_EQ(a.mesh.points[n], b.mesh.points[n]);
+  core::LabelMeshParams other = fast_params();
+  other.seed = 5;
+  const core::LabelMeshResult c = core::mesh_labels(v, other, "ball");
+  EXPECT_TRUE(c.mesh.points.size() != a.mesh.points.size() || c.mesh.points != a.mesh.points);
+  EXPECT_EQ(c.tries.at(0).seed, 5u);
+  for (double r : a.mesh.tet_attributes) EXPECT_EQ(r, 7);
+  ASSERT_EQ(a.labels.size(), 1u);
+  EXPECT_EQ(a.labels[0].label, 7);
+  EXPECT_EQ(a.labels[0].components, 1u);
+  EXPECT_EQ(a.labels[0].components_meshed, 1u);
+}
+
+TEST(MeshLabels, MirroredGridKeepsTetsPositiveAndTheSameShape) {
+  core::GridGeometry g = test::geometry_of({11, 11, 10}, {1, 1, 1.5}, {10, -4, 30});
+  const core::Volume right = ball(g, 3.5, 2);
+  g.direction = {1, 0, 0, 0, 1, 0, 0, 0, -1};  // k runs down: a left-handed lattice
+  const core::Volume left = ball(g, 3.5, 2);
+  const auto a = core::mesh_labels(right, fast_params(), "right");
+  const auto b = core::mesh_labels(left, fast_params(), "left");
+  const core::QualityReport qa = core::measure_quality(a.mesh), qb = core::measure_quality(b.mesh);
+  EXPECT_EQ(qa.inverted, 0u);
+  EXPECT_EQ(qb.inverted, 0u);
+  EXPECT_EQ(a.mesh.n_tets(), b.mesh.n_tets());  // the same lattice mesh, mirrored
+  EXPECT_NEAR(total_volume(a.mesh), total_volume(b.mesh), 1e-9 * total_volume(a.mesh));
+  EXPECT_NEAR(qa.min_dihedral.min, qb.min_dihedral.min, 1e-9);
+  // world positions: z = 30 + 1.5 k against 30 - 1.5 k
+  double za = 0, zb = 0;
+  for (const auto& p : a.mesh.points) za += p.z;
+  for (const auto& p : b.mesh.points) zb += p.z;
+  za /= static_cast<double>(a.mesh.points.size());
+  zb /= static_cast<double>(b.mesh.points.size());
+  EXPECT_NEAR(za - 30, 30 - zb, 1e-6);
+  EXPECT_NEAR(za, 30 + 1.5 * 4.8, 0.5);
+}
+
+TEST(MeshLabels, ThinSheetIsFoundThinAndBlobIsNot) {
+  const core::Volume v = test::label_volume(test::geometry_of({20, 20, 14}), [](int i, int j, int k) {
+    if (i >= 2 && i < 18 && j >= 2 && j < 18 && k == 3) return 1;  // one voxel thick
+    if (std::hypot(i - 10, j - 10, k - 9) <= 3) return 2;
+    return 0;
+  });
+  core::LabelMeshParams p = fast_params();
+  p.min_dihedral = 0;
+  const auto r = core::mesh_labels(v, p, "sheet");
+  ASSERT_EQ(r.labels.size(), 2u);
+  EXPECT_EQ(r.labels[0].thin_voxels, 16u * 16u);
+  EXPECT_EQ(r.labels[1].thin_voxels, 0u);
+  EXPECT_EQ(r.thin_size, 1);
+  EXPECT_EQ(r.labels[0].components_meshed, 1u);
+  EXPECT_EQ(r.labels[1].components_meshed, 1u);
+  EXPECT_GT(r.labels[0].volume, 0.5 * r.labels[0].voxel_volume);
+}
+
+TEST(MeshLabels, BadInput) {
+  const core::Volume v = ball(test::geometry_of({11, 11, 10}), 3.5, 7);
+  core::LabelMeshParams p = fast_params();
+  p.labels = {8};
+  try {
+    core::mesh_labels(v, p, "ball.vdb");
+    FAIL() << "an absent label was accepted";
+  } catch (const core::InputError& e) {
+    EXPECT_STREQ(e.what(), "label 8 is not in the volume (labels present: 7)");
+  }
+  p = fast_params();
+  p.cell_size = 0;
+  EXPECT_THROW(core::mesh_labels(v, p, "ball.vdb"), core::UsageError);
+  p = fast_params();
+  p.facet_distance = -1;
+  EXPECT_THROW(core::mesh_labels(v, p, "ball.vdb"), core::UsageError);
+  const core::Volume image = test::image_volume(test::geometry_of({4, 4, 4}), [](int i, int, int) { return static_cast<float>(i) * 10.0f; });
+  EXPECT_THROW(core::mesh_labels(image, fast_params(), "ct.vdb"), core::InputError);
+}
+
+}  // namespace

@@ -100,7 +100,9 @@ ifeq ($(BASE),)
 	@echo "medmesh: vol2surf $(call medmesh_tissue,$*)" >&2
 	@$(call medmesh_run,vol2surf,$*,"$(medmesh_bin)vol2surf" "$<" $(if $(ISO),--iso $(ISO)) --method $(MC_METHOD) $(if $(call medmesh_on,$(PAD)),--pad) --threads $(THREADS) -o "$@" --json)
 else
-# Hard links keep the earlier run's files and times (make then sees them as up to date).
+# Hard links keep the earlier run's files and times (make then sees them as up to date). The
+# earlier run's files are sources here, never remade (their shorter stem picks this empty rule).
+$(BASE)/%/seg.vdb $(BASE)/%/mc.ply: ;
 %/seg.vdb: $(BASE)/$$(notdir $$*)/seg.vdb
 	@mkdir -p "$(@D)"
 	@ln -f "$<" "$@" 2>/dev/null || cp -p "$<" "$@"

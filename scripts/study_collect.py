@@ -221,6 +221,17 @@ def main():
           "gaussian-std.csv. Figures: fig-5.3 ... fig-5.13 (.png, .svg).", ""]
     for table in ("5.3", "5.6", "5.7", "5.8"):
         md.append(open(os.path.join(out, "table-%s.md" % table)).read().replace("# Table", "## Table"))
+    failures = []
+    for name in sorted(os.listdir(os.path.join(out, "points"))):
+        for t in tissues:
+            d = os.path.join(out, "points", name, t)
+            if not os.path.exists(os.path.join(d, "report.json")):
+                logs = sorted(f for f in os.listdir(d) if f.endswith(".log")) if os.path.isdir(d) else []
+                failed = [f[:-4] for f in logs if not os.path.exists(os.path.join(d, f[:-4] + ".json"))]
+                failures.append("| %s | %s | %s |" % (name, t, ", ".join(failed) or "not run"))
+    if failures:
+        md += ["## Failed runs (left out of the CSVs and figures)", "", "| point | tissue | failed step |", "|---|---|---|"]
+        md += failures + [""]
     md.append("Study wall time: %.1f s." % elapsed)
     write_text(os.path.join(out, "study.md"), "\n".join(md) + "\n")
 

@@ -1009,11 +1009,13 @@ class BlockWriter {
     append(bytes, sizeof(T));
   }
 
-  // Shortest text that reads back as exactly the same value.
+  // Shortest text that reads back as exactly the same value. A float is written as the double it
+  // equals, so a reader parsing doubles (the tetgen program) gets the very value ours reads.
   template <typename T>
   void put_text(T value, char separator) {
     char text[64];
-    const auto result = std::to_chars(text, text + sizeof(text) - 1, value);
+    using Printed = std::conditional_t<std::is_same_v<T, float>, double, T>;
+    const auto result = std::to_chars(text, text + sizeof(text) - 1, static_cast<Printed>(value));
     *result.ptr = separator;
     append(text, static_cast<std::size_t>(result.ptr - text) + 1);
   }

@@ -267,6 +267,22 @@ INSTANTIATE_TEST_SUITE_P(AllForms, PlyRoundTrip,
                                   (test_case.param.has_attributes ? "_attributes" : "_plain");
                          });
 
+// An ASCII float is written as the double it equals: a reader parsing doubles (the tetgen program,
+// strtod) gets exactly the value our float reader gets, not the nearest double to a short decimal.
+TEST(PlyWrite, AsciiFloatsReadAsDoublesAreTheFloats) {
+  const core::SurfaceMesh mesh = random_mesh(100, 150, false);
+  const std::string text = write_string(mesh, options(true, false));
+  std::istringstream in(text.substr(text.find("end_header\n") + 11));
+  const core::SurfaceMesh floats = rounded_to_float(mesh);
+  for (const core::Vec3& p : floats.points) {
+    double x = 0, y = 0, z = 0;
+    ASSERT_TRUE(in >> x >> y >> z);
+    EXPECT_EQ(x, p.x);
+    EXPECT_EQ(y, p.y);
+    EXPECT_EQ(z, p.z);
+  }
+}
+
 // Meshes of a few MB cross the reader's 1 MiB chunks many times, splitting values and ASCII tokens.
 TEST(PlyRoundTripLarge, CrossesChunkBoundaries) {
   const core::SurfaceMesh mesh = random_mesh(60000, 120000, true);

@@ -185,7 +185,8 @@ void run(const core::cli::Args& args, core::cli::Report& report) {
   const std::string where = input == "-" ? "stdin" : input;
   const std::string basename = output_basename(args.output());
   nlohmann::json timing;
-  auto start = std::chrono::steady_clock::now();
+  const auto run_start = std::chrono::steady_clock::now();
+  auto start = run_start;
   const core::Volume volume = formats::read_vdb(input);
   timing["read"] = seconds_since(start);
   const core::LabelMeshParams params = mesh_params(args, volume, where);
@@ -282,7 +283,7 @@ void run(const core::cli::Args& args, core::cli::Report& report) {
   report.add("inverted", quality.inverted);
   report.add("degenerate", quality.degenerate);
   report.add("timing", timing);
-  report.add("seconds", seconds_since(start) + mesh_seconds + timing["read"].get<double>());
+  report.add("seconds", seconds_since(run_start));
   report.add("peak_memory_kb", core::peak_memory_bytes() / 1024);
   report.add("outputs", written);
 }

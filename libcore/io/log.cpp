@@ -16,6 +16,7 @@ void emit(const char* kind, const std::string& message) {
 }  // namespace
 
 void set_tool(const std::string& tool) { g_tool = tool; }
+const std::string& tool() { return g_tool; }
 void set_level(Level level) { g_level = level; }
 Level level() { return g_level; }
 

@@ -9,6 +9,8 @@ namespace core::log {
 enum class Level { quiet = 0, normal = 1, verbose = 2 };
 
 void set_tool(const std::string& tool);
+//! The name set_tool() gave ("medmesh" before), for messages written outside this module.
+const std::string& tool();
 void set_level(Level level);
 Level level();
 

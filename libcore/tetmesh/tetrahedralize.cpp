@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "libcore/errors.h"
+#include "libcore/tetmesh/tetgen_abort_guard.h"
 
 namespace core {
 
@@ -289,6 +290,7 @@ TetgenResult tetrahedralize(const Plc& plc, const TetgenParams& params, const st
   int failure = 0;
   {
     StdoutCapture capture(params.is_verbose);
+    const TetgenAbortGuard abort_guard(name);
     try {
       if (!behavior.parse_commandline(switches.data())) failure = 10;
       if (failure == 0) tetrahedralize(&behavior, &in, &out);

@@ -23,12 +23,16 @@ def main():
     reports = [json.load(open(p)) for p in paths]
     print("# %s\n" % title)
     p = reports[0]["parameters"]
-    print("Chain (scripts/medmesh.mk): volseg -> vol2surf (marching cubes) -> "
-          + ("surfdecimate %s %s -> " % (p["DECIMATE_METHOD"], p["DECIMATE_REDUCTION"]) if p["DECIMATE"] == "on" else "")
-          + ("surfsmooth %s, %s iterations, lambda %s -> " % (p["SMOOTH_METHOD"], p["SMOOTH_ITERATIONS"], p["SMOOTH_LAMBDA"])
-             if p["SMOOTH"] == "on" else "")
-          + ("surf2tet -%s" % p["TETGEN_SWITCHES"] if p["MESHER"] == "surf2tet" else "vol2tet")
-          + " -> tetquality, hausdorff.\n")
+    if p["MESHER"] == "vol2tet":
+        # vol2tet meshes the segmentation itself; the marching-cubes surface is only the reference.
+        print("Chain (scripts/medmesh.mk): volseg -> vol2tet (boundary: mesh.surf.ply) -> tetquality, "
+              "hausdorff (to vol2surf's marching-cubes surface).\n")
+    else:
+        print("Chain (scripts/medmesh.mk): volseg -> vol2surf (marching cubes) -> "
+              + ("surfdecimate %s %s -> " % (p["DECIMATE_METHOD"], p["DECIMATE_REDUCTION"]) if p["DECIMATE"] == "on" else "")
+              + ("surfsmooth %s, %s iterations, lambda %s -> " % (p["SMOOTH_METHOD"], p["SMOOTH_ITERATIONS"], p["SMOOTH_LAMBDA"])
+                 if p["SMOOTH"] == "on" else "")
+              + "surf2tet -%s -> tetquality, hausdorff.\n" % p["TETGEN_SWITCHES"])
 
     print("## Counts\n")
     print("| tissue | MC triangles | final triangles | points | tets | mesh volume (mm^3) | inverted | degenerate |")

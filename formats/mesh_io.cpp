@@ -55,6 +55,13 @@ std::string extension_of(const std::string& path) {
   return ext;
 }
 
+std::string tet_mesh_basename(const std::string& output) {
+  if (output == "-") throw core::UsageError("-o names a basename for several files; stdout cannot hold them");
+  for (const char* ext : {".node", ".ele", ".face", ".vtk"})
+    if (extension_of(output) == ext) return output.substr(0, output.size() - std::string(ext).size());
+  return output;
+}
+
 core::TetMesh read_tet_mesh(const std::string& path, std::vector<CellField>* fields) {
   if (path == "-") {
     // The whole of stdin is read once, so that the format's magic bytes can be looked at first.

@@ -44,4 +44,9 @@ bool is_tet_mesh_path(const std::string& path);
 //! Lower-case extension with its dot (".ele"), or "" when the name has none.
 std::string extension_of(const std::string& path);
 
+//! The basename a mesher's -o names ("spleen.1" from "spleen.1", "spleen.1.node", ".ele", ".face" or
+//! ".vtk"), to which the .node/.ele/.face/.vtk outputs are added.
+//! \throw core::UsageError for "-": stdout cannot hold several files
+std::string tet_mesh_basename(const std::string& output);
+
 }  // namespace formats

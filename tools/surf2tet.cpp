@@ -20,6 +20,7 @@
 #include "libcore/tetmesh/tet_regions.h"
 #include "libcore/tetmesh/tetrahedralize.h"
 #include "libcore/util/peak_memory.h"
+#include "libcore/util/seconds_since.h"
 
 namespace {
 
@@ -47,18 +48,6 @@ core::cli::Spec spec() {
       .example("surf2tet spleen.ply -o spleen.1")
       .example("surf2tet spleen.ply -o spleen.1 --switches pq1.414V --json")
       .example("surf2tet two_tissues.ply -o tissues --regions --max-volume 2");
-}
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-// "spleen.1" from "spleen.1", "spleen.1.node", ".ele", ".face" or ".vtk".
-std::string output_basename(const std::string& output) {
-  if (output == "-") throw core::UsageError("-o names a basename for several files; stdout cannot hold them");
-  for (const char* ext : {".node", ".ele", ".face", ".vtk"})
-    if (formats::extension_of(output) == ext) return output.substr(0, output.size() - std::string(ext).size());
-  return output;
 }
 
 // What TetGen gets, and what the report says about how it was made.
@@ -99,7 +88,7 @@ Prepared prepare(const core::cli::Args& args, const std::string& name, nlohmann:
     surface = core::plc_as_surface(plc);
     if (!surface) core::log::warn("surface check skipped: not every facet is a single triangle (" + name + ")");
   }
-  timing["read"] = seconds_since(start);
+  timing["read"] = core::seconds_since(start);
   if (!surface) {
     if (args.flag("repair")) throw core::UsageError("--repair needs a triangle surface");
     if (args.flag("regions") && plc.regions.empty())
@@ -122,12 +111,12 @@ Prepared prepare(const core::cli::Args& args, const std::string& name, nlohmann:
       plc.point_attributes.clear();
       plc.n_point_attributes = 0;
     }
-    timing["repair"] = seconds_since(start);
+    timing["repair"] = core::seconds_since(start);
   }
   if (!args.flag("no-check")) {
     start = std::chrono::steady_clock::now();
     core::require_meshable_surface(*surface, name, args.threads());
-    timing["check"] = seconds_since(start);
+    timing["check"] = core::seconds_since(start);
   }
 
   const bool has_own_seeds = !prepared.is_ply && (!plc.holes.empty() || !plc.regions.empty());
@@ -145,7 +134,7 @@ Prepared prepare(const core::cli::Args& args, const std::string& name, nlohmann:
     plc.holes = std::move(seeded.plc.holes);
     plc.regions = std::move(seeded.plc.regions);
   }
-  timing["shells"] = seconds_since(start);
+  timing["shells"] = core::seconds_since(start);
   return prepared;
 }
 
@@ -185,14 +174,14 @@ nlohmann::json write_outputs(const core::cli::Args& args, const core::TetMesh& m
 
 void run(const core::cli::Args& args, core::cli::Report& report) {
   const std::string name = args.input() == "-" ? "stdin" : args.input();
-  const std::string basename = output_basename(args.output());
+  const std::string basename = formats::tet_mesh_basename(args.output());
   nlohmann::json timing;
   const Prepared prepared = prepare(args, name, timing, report);
   const core::TetgenResult result = core::tetrahedralize(prepared.plc, tetgen_params(args), name);
   timing["tetgen"] = result.seconds;
   const auto start = std::chrono::steady_clock::now();
   const nlohmann::json written = write_outputs(args, result.mesh, basename, prepared.is_ply);
-  timing["write"] = seconds_since(start);
+  timing["write"] = core::seconds_since(start);
 
   const auto regions = core::region_volumes(result.mesh);
   double volume = 0;

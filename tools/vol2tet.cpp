@@ -21,6 +21,7 @@
 #include "libcore/tetmesh/quality_report.h"
 #include "libcore/tetmesh/tet_quality.h"
 #include "libcore/util/peak_memory.h"
+#include "libcore/util/seconds_since.h"
 #include "libcore/volume/volume.h"
 
 namespace {
@@ -59,17 +60,6 @@ core::cli::Spec spec() {
       .example("vol2tet frog.vdb --label 14 -o spleen")
       .example("vol2tet frog.vdb --all-labels --cell-size 4 --cell-size 11=2 -o frog --json")
       .example("vol2tet mask.vdb -o tissue --min-dihedral 15 --tries 3");
-}
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-std::string output_basename(const std::string& output) {
-  if (output == "-") throw core::UsageError("-o names a basename for several files; stdout cannot hold them");
-  for (const char* ext : {".node", ".ele", ".face", ".vtk"})
-    if (formats::extension_of(output) == ext) return output.substr(0, output.size() - std::string(ext).size());
-  return output;
 }
 
 double parse_size(const std::string& option, const std::string& text) {
@@ -183,17 +173,17 @@ nlohmann::json statistic(const core::Statistic& s) { return {{"min", s.min}, {"m
 void run(const core::cli::Args& args, core::cli::Report& report) {
   const std::string& input = args.input();
   const std::string where = input == "-" ? "stdin" : input;
-  const std::string basename = output_basename(args.output());
+  const std::string basename = formats::tet_mesh_basename(args.output());
   nlohmann::json timing;
   const auto run_start = std::chrono::steady_clock::now();
   auto start = run_start;
   const core::Volume volume = formats::read_vdb(input);
-  timing["read"] = seconds_since(start);
+  timing["read"] = core::seconds_since(start);
   const core::LabelMeshParams params = mesh_params(args, volume, where);
 
   start = std::chrono::steady_clock::now();
   const core::LabelMeshResult result = core::mesh_labels(volume, params, where);
-  const double mesh_seconds = seconds_since(start);
+  const double mesh_seconds = core::seconds_since(start);
   timing["prepare"] = result.prepare_seconds;
   nlohmann::json phases = nlohmann::json::object();
   for (const auto& t : result.tries)
@@ -206,10 +196,10 @@ void run(const core::cli::Args& args, core::cli::Report& report) {
   quality_options.threads = args.threads();
   quality_options.with_face_angles = false;
   const core::QualityReport quality = core::measure_quality(result.mesh, quality_options);
-  timing["quality"] = seconds_since(start);
+  timing["quality"] = core::seconds_since(start);
   start = std::chrono::steady_clock::now();
   const nlohmann::json written = write_outputs(args, result, basename);
-  timing["write"] = seconds_since(start);
+  timing["write"] = core::seconds_since(start);
 
   nlohmann::json labels = nlohmann::json::object();
   std::size_t lost = 0;
@@ -283,7 +273,7 @@ void run(const core::cli::Args& args, core::cli::Report& report) {
   report.add("inverted", quality.inverted);
   report.add("degenerate", quality.degenerate);
   report.add("timing", timing);
-  report.add("seconds", seconds_since(run_start));
+  report.add("seconds", core::seconds_since(run_start));
   report.add("peak_memory_kb", core::peak_memory_bytes() / 1024);
   report.add("outputs", written);
 }

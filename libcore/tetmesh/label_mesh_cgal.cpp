@@ -22,6 +22,7 @@
 #include <unordered_map>
 
 #include "libcore/errors.h"
+#include "libcore/util/seconds_since.h"
 
 namespace core::detail {
 
@@ -64,10 +65,6 @@ struct SizeField {
     return block->is_fine[voxel_offset(*block, ijk[0], ijk[1], ijk[2])] != 0 ? std::min(size, fine) : size;
   }
 };
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 // Ray directions: the 6 axes and the 8 diagonals, turned by a rotation drawn from `seed` (seed 0
 // keeps them as they are), so another seed starts from other surface points.

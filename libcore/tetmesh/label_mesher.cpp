@@ -15,6 +15,7 @@
 #include "libcore/tetmesh/tet_quality.h"
 #include "libcore/volume/dense_block.h"
 #include "libcore/volume/distance_transform.h"
+#include "libcore/util/seconds_since.h"
 
 namespace core {
 
@@ -25,10 +26,6 @@ using detail::LabelBlock;
 
 constexpr int margin = 2;  // background voxels around the selection, so that every surface closes
 constexpr std::size_t min_thin_part = 20;  // voxels
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 std::size_t offset_of(const std::array<int, 3>& size, int i, int j, int k) {
   return static_cast<std::size_t>(i) +

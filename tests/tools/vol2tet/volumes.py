@@ -12,22 +12,11 @@ usage: volumes.py KIND OUT.mha
 Only the standard library is used.
 """
 import math
-import struct
+import os
 import sys
 
-
-def write_mha(path, size, values, element, spacing=(1, 1, 1), offset=(0, 0, 0)):
-    codes = {"MET_SHORT": "h", "MET_UCHAR": "B"}
-    header = ("ObjectType = Image\nNDims = 3\nBinaryData = True\nBinaryDataByteOrderMSB = False\n"
-              "DimSize = %d %d %d\nElementSpacing = %r %r %r\nOffset = %r %r %r\n"
-              "ElementType = %s\nElementDataFile = LOCAL\n") % (tuple(size) + tuple(spacing) + tuple(offset) + (element,))
-    with open(path, "wb") as out:
-        out.write(header.encode())
-        out.write(struct.pack("<%d%s" % (len(values), codes[element]), *values))
-
-
-def grid(size, value):
-    return [value(i, j, k) for k in range(size[2]) for j in range(size[1]) for i in range(size[0])]
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from mha import grid, write_mha  # noqa: E402
 
 
 def main():

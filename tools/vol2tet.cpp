@@ -1,6 +1,6 @@
 // vol2tet: tetrahedral meshes straight from a label volume (CGAL Mesh_3 on the labelled image), every
-// component seeded, thin parts refined, and a minimum dihedral angle reached by Lloyd, perturbation
-// and exudation, retried with other seeds.
+// component seeded, thin parts refined, and a minimum dihedral angle reached by exudation and our
+// sliver removal (optionally Lloyd and CGAL's perturbation before), retried with other seeds.
 
 #include <chrono>
 #include <cmath>
@@ -35,17 +35,22 @@ core::cli::Spec spec() {
       .flag("all-labels", "mesh every label of the volume as one conforming mesh (region attribute = label)")
       .option("facet-angle", 30.0, "lower bound on surface triangle angles, degrees (at most 30)", core::cli::in_range(0, 30))
       .option("facet-size", 2.0, "upper bound on surface Delaunay ball radii, mm")
-      .option("facet-distance", 0.5, "upper bound on the distance of surface triangles to the label boundary, mm")
+      .option("facet-distance", 0.4, "upper bound on the distance of surface triangles to the label boundary, mm")
       .option("cell-radius-edge", 1.414, "upper bound on tet circumradius / shortest edge", core::cli::at_least(1))
       .list("cell-size", "upper bound on tet circumradii, mm (default 3); L=S sets it for label L, repeatable")
-      .option("min-dihedral", 20.0, "wanted minimum dihedral angle, degrees: perturbation and exudation aim at it",
+      .option("min-dihedral", 20.0, "wanted minimum dihedral angle, degrees: exudation and sliver removal aim at it",
               core::cli::in_range(0, 60))
       .option("tries", 8, "runs with seeds --seed, --seed+1, ... until --min-dihedral is met; the best is kept",
               core::cli::at_least(1))
       .option("seed", 0, "first seed (the initial surface points' ray directions)", core::cli::at_least(0))
-      .option("perturb", "0,15,18", "sliver bounds of the perturbation passes before the last one at --min-dihedral, "
-                                    "degrees, comma-separated (0 = as far as it goes; '' = only the last)")
-      .option("lloyd", 20, "Lloyd smoothing iterations (0 = none)", core::cli::at_least(0))
+      .option("perturb", "", "sliver bounds of CGAL's perturbation passes before the sliver removal, degrees, comma-separated "
+                             "(0 = as far as it goes; default none: slow, and our sliver removal reaches the target "
+                             "faster)")
+      .flag("no-sliver-removal", "no edge removal, flips and vertex smoothing at the end (CGAL's phases only)")
+      .flag("exude", "CGAL's sliver exudation at --min-dihedral before the sliver removal (can run for very long: over "
+                     "20 min on the frog's lung)")
+      .option("lloyd", 0, "Lloyd smoothing iterations before exudation (0 = none; 20 raises the mean alpha by about "
+                          "0.04 at 2-4 times the time)", core::cli::at_least(0))
       .option("time-limit", 0.0, "seconds per optimisation phase of a try (0 = none); a limit makes the result depend "
                                  "on the machine's speed", core::cli::at_least(0))
       .option("min-component", 0, "drop connected components (6-connected) of fewer voxels, reported as dropped",
@@ -123,6 +128,8 @@ core::LabelMeshParams mesh_params(const core::cli::Args& args, const core::Volum
       throw core::UsageError("--perturb wants angles in [0, 70) separated by commas, got '" + item + "'");
     p.perturb_ladder.push_back(bound);
   }
+  p.sliver_removal = !args.flag("no-sliver-removal");
+  p.exude = args.flag("exude");
   p.phase_time_limit = args.get<double>("time-limit");
   p.min_component = static_cast<std::size_t>(args.get<int>("min-component"));
   p.thin_sizing = !args.flag("no-thin");
@@ -234,7 +241,14 @@ void run(const core::cli::Args& args, core::cli::Report& report) {
   for (const auto& t : result.tries) {
     nlohmann::json p = nlohmann::json::object();
     for (const auto& phase : t.phases) p[phase.name] = phase.seconds;
-    tries.push_back({{"seed", t.seed}, {"min_dihedral", t.min_dihedral}, {"tets", t.tets}, {"seconds", t.seconds}, {"phases", p}});
+    const core::SliverRemovalStats& r = t.sliver_removal;
+    const nlohmann::json removal = {{"min_before", r.min_before},        {"min_after", r.min_after},
+                                    {"below_before", r.below_before},    {"below_after", r.below_after},
+                                    {"edge_removals", r.edge_removals},  {"face_flips", r.face_flips},
+                                    {"vertex_moves", r.vertex_moves},    {"surface_vertex_moves", r.surface_vertex_moves},
+                                    {"boundary_flips", r.boundary_flips}, {"passes", r.passes}};
+    tries.push_back({{"seed", t.seed}, {"min_dihedral", t.min_dihedral}, {"tets", t.tets}, {"seconds", t.seconds},
+                     {"phases", p}, {"sliver_removal", removal}});
   }
   const core::MeshTry& best = result.tries[result.best_try];
   if (best.min_dihedral < params.min_dihedral)

@@ -271,10 +271,12 @@ CgalMesh cgal_mesh_labels(const LabelBlock& block, const CgalCriteria& criteria,
                                   params::max_iteration_number = plan.lloyd_iterations);
       out.phases.push_back({"lloyd", seconds_since(start)});
     }
-    start = clock::now();
-    for (const double bound : plan.perturb_bounds)
-      CGAL::perturb_mesh_3(c3t3, domain, params::time_limit = plan.phase_time_limit, params::sliver_bound = bound);
-    out.phases.push_back({"perturb", seconds_since(start)});
+    if (!plan.perturb_bounds.empty()) {
+      start = clock::now();
+      for (const double bound : plan.perturb_bounds)
+        CGAL::perturb_mesh_3(c3t3, domain, params::time_limit = plan.phase_time_limit, params::sliver_bound = bound);
+      out.phases.push_back({"perturb", seconds_since(start)});
+    }
     if (plan.exude_bound >= 0) {
       start = clock::now();
       CGAL::exude_mesh_3(c3t3, params::time_limit = plan.phase_time_limit, params::sliver_bound = plan.exude_bound);

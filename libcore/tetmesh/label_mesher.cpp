@@ -12,6 +12,7 @@
 
 #include "libcore/errors.h"
 #include "libcore/tetmesh/label_mesh_cgal.h"
+#include "libcore/tetmesh/sliver_removal.h"
 #include "libcore/tetmesh/tet_quality.h"
 #include "libcore/volume/dense_block.h"
 #include "libcore/volume/distance_transform.h"
@@ -358,15 +359,13 @@ LabelMeshResult mesh_labels(const Volume& volume, const LabelMeshParams& params,
 
   detail::CgalQualityPlan plan;
   plan.lloyd_iterations = params.lloyd_iterations;
-  // The ladder walks the sliver bound up to the target (CGAL's bound 0 first: as far as it goes);
-  // no target means no perturbation and no exudation.
+  // CGAL's optional phases: perturbation passes at the bounds asked for (0 = as far as it goes) and
+  // exudation; no target means neither. Our sliver removal follows each try.
   plan.perturb_bounds.clear();
-  if (params.min_dihedral > 0) {
+  if (params.min_dihedral > 0)
     for (const double bound : params.perturb_ladder)
-      if (bound < params.min_dihedral) plan.perturb_bounds.push_back(bound);
-    plan.perturb_bounds.push_back(params.min_dihedral);
-  }
-  plan.exude_bound = params.min_dihedral > 0 ? params.min_dihedral : -1;
+      if (bound <= params.min_dihedral) plan.perturb_bounds.push_back(bound);
+  plan.exude_bound = params.min_dihedral > 0 && params.exude ? params.min_dihedral : -1;
   plan.phase_time_limit = params.phase_time_limit;
   result.prepare_seconds = seconds_since(prepare_start);
 
@@ -378,6 +377,27 @@ LabelMeshResult mesh_labels(const Volume& volume, const LabelMeshParams& params,
     MeshTry mesh_try;
     mesh_try.seed = params.seed + static_cast<unsigned>(t);
     CgalMesh m = detail::cgal_mesh_labels(b, criteria, seeds, plan, mesh_try.seed);
+    if (params.min_dihedral > 0 && params.sliver_removal) {
+      const auto removal_start = std::chrono::steady_clock::now();
+      SliverRemovalOptions removal;
+      removal.target = params.min_dihedral;
+      removal.subdomain_at = [&b](const Vec3& local) { return detail::subdomain_at(b, local); };
+      removal.projection_tolerance = result.surface_error;
+      // Twice the facet distance: Mesh_3 bounds it at the surface Delaunay balls' centres, we along
+      // a new triangle's normal from its centroid, which overestimates on tilted triangles.
+      removal.max_surface_distance = 2 * params.facet_distance;
+      std::vector<BoundaryTriangle> boundary;
+      mesh_try.sliver_removal = remove_slivers(m.points, m.tets, m.tet_subdomain, removal, &boundary);
+      m.facets.clear();
+      m.facet_inner.clear();
+      m.facet_outer.clear();
+      for (const BoundaryTriangle& f : boundary) {
+        m.facets.push_back(f.corners);
+        m.facet_inner.push_back(f.inner);
+        m.facet_outer.push_back(f.outer);
+      }
+      m.phases.push_back({"sliver_removal", seconds_since(removal_start)});
+    }
     WorldMesh w = to_world(m, s, g);
     mesh_try.min_dihedral = w.min_dihedral;
     mesh_try.tets = m.tets.size();

@@ -1,7 +1,8 @@
 #pragma once
 //! \file Tetrahedral meshes straight from a label volume (vol2tet): CGAL Mesh_3 on the labelled image,
 //! every connected component seeded, finer sizes on thin parts, and a quality phase (Lloyd,
-//! sliver perturbation, exudation) retried with other seeds until a minimum dihedral angle is met.
+//! exudation, then our sliver removal; optionally Lloyd and CGAL's perturbation first) retried with
+//! other seeds until a minimum dihedral angle is met.
 //!
 //! The domain is CGAL's labelled-image domain: at a point, of the labels of the 8 voxels around it,
 //! the one with the largest trilinear indicator; its boundary lies where two indicators are equal,
@@ -17,6 +18,7 @@
 
 #include "libcore/geometry/vec3.h"
 #include "libcore/surface/surface_mesh.h"
+#include "libcore/tetmesh/sliver_removal.h"
 #include "libcore/tetmesh/tet_mesh.h"
 #include "libcore/volume/volume.h"
 
@@ -27,17 +29,22 @@ struct LabelMeshParams {
   std::vector<std::int32_t> labels;
   double facet_angle = 30;         //!< lower bound on surface triangle angles, degrees (<= 30 terminates)
   double facet_size = 2;           //!< upper bound on surface Delaunay ball radii, mm
-  double facet_distance = 0.5;     //!< upper bound on surface triangle to surface distance, mm
+  double facet_distance = 0.4;     //!< upper bound on surface triangle to surface distance, mm
   double cell_radius_edge = 1.414;  //!< upper bound on circumradius / shortest edge
   double cell_size = 3;            //!< upper bound on tet circumradii, mm
   std::map<std::int32_t, double> label_cell_size;  //!< per-label cell_size, mm
   double min_dihedral = 20;   //!< wanted minimum dihedral angle, degrees: perturbation and exudation aim at it
   int tries = 8;              //!< runs with seeds seed, seed+1, ... until min_dihedral is met; the best is kept
   unsigned seed = 0;
-  int lloyd_iterations = 20;  //!< 0 = no Lloyd smoothing
-  //! Sliver bounds of the perturbation passes, degrees, in order (0 = CGAL's "as far as it goes");
-  //! bounds above min_dihedral are skipped, and min_dihedral closes the ladder.
-  std::vector<double> perturb_ladder{0, 15, 18};
+  int lloyd_iterations = 0;  //!< 0 = no Lloyd smoothing
+  //! Sliver bounds of CGAL's perturbation passes, degrees, in order (0 = "as far as it goes"); bounds
+  //! above min_dihedral are skipped. Empty by default: our sliver removal does the same in a
+  //! fraction of the time.
+  std::vector<double> perturb_ladder;
+  bool sliver_removal = true;  //!< our edge removal, flips and smoothing at the end (sliver_removal.h)
+  //! CGAL's exudation before our sliver removal. Off by default: it adds nothing that the sliver
+  //! removal does not reach, and on the frog's lung (label 11) without Lloyd it ran for over 20 min.
+  bool exude = false;
   double phase_time_limit = 0;  //!< seconds per optimisation phase of one try, 0 = none
   std::size_t min_component = 0;  //!< components of fewer voxels are dropped on purpose (reported)
   bool thin_sizing = true;        //!< finer sizes where parts are 1-2 voxels thick
@@ -76,6 +83,7 @@ struct MeshTry {
   std::size_t tets = 0;
   double seconds = 0;
   std::vector<MeshPhase> phases;
+  SliverRemovalStats sliver_removal;
 };
 
 struct LabelMeshResult {

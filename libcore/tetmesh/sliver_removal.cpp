@@ -1,0 +1,696 @@
+// Local sliver removal: the tets below a target angle, worst first, are replaced by the best of the
+// edge removals and 2-3 flips around them, or their vertices are moved (Klingner and Shewchuk,
+// "Aggressive tetrahedral mesh improvement", 2007, without vertex insertion).
+
+#include "libcore/tetmesh/sliver_removal.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <numeric>
+
+namespace core {
+
+namespace {
+
+constexpr double kDegrees = 180.0 / M_PI;
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+// A change must gain at least this much (degrees): smaller gains are rounding noise and could cycle.
+constexpr double kMinGain = 1e-6;
+// Edge removal beyond this many tets around the edge is rare and its O(m^3) search not worth it.
+constexpr int kMaxRing = 10;
+
+// Faces of a positive tet (a, b, c, d) by opposite vertex, turning so that their normal leaves the tet.
+constexpr int kFace[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
+constexpr int kEdge[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+
+double smallest_triangle_angle(const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 e[3] = {b - a, c - b, a - c};
+  double smallest = kInfinity;
+  for (int i = 0; i < 3; ++i) {
+    const Vec3 u = e[i], w = -1.0 * e[(i + 2) % 3];  // the two edges leaving corner i
+    const double denominator = norm(u) * norm(w);
+    if (!(denominator > 0)) return 0;
+    smallest = std::min(smallest, std::acos(std::clamp(dot(u, w) / denominator, -1.0, 1.0)) * kDegrees);
+  }
+  return smallest;
+}
+
+Vec3 unit(const Vec3& v) {
+  const double n = norm(v);
+  return n > 0 ? (1 / n) * v : Vec3{};
+}
+
+class Improver {
+ public:
+  Improver(std::vector<Vec3>& points, std::vector<std::array<int, 4>>& tets, std::vector<int>& subdomain,
+           const SliverRemovalOptions& options)
+      : points_(points), tets_(tets), subdomain_(subdomain), options_(options) {
+    alive_.assign(tets_.size(), 1);
+    quality_.resize(tets_.size());
+    vertex_tets_.resize(points_.size());
+    for (std::size_t t = 0; t < tets_.size(); ++t) {
+      quality_[t] = quality(tets_[t]);
+      for (const int v : tets_[t]) vertex_tets_[static_cast<std::size_t>(v)].push_back(static_cast<int>(t));
+    }
+    classify_vertices();
+  }
+
+  SliverRemovalStats run() {
+    SliverRemovalStats stats;
+    measure(stats.min_before, stats.below_before);
+    for (int pass = 0; pass < options_.max_passes; ++pass) {
+      std::vector<int> bad;
+      for (std::size_t t = 0; t < tets_.size(); ++t)
+        if (alive_[t] && quality_[t] < options_.target) bad.push_back(static_cast<int>(t));
+      if (bad.empty()) break;
+      std::sort(bad.begin(), bad.end(), [this](int a, int b) {
+        return quality_[static_cast<std::size_t>(a)] != quality_[static_cast<std::size_t>(b)]
+                   ? quality_[static_cast<std::size_t>(a)] < quality_[static_cast<std::size_t>(b)]
+                   : a < b;
+      });
+      ++stats.passes;
+      bool is_changed = false;
+      for (const int t : bad) {
+        if (!alive_[static_cast<std::size_t>(t)] || quality_[static_cast<std::size_t>(t)] >= options_.target) continue;
+        if (improve_topology(t, stats)) {
+          is_changed = true;
+          continue;
+        }
+        const std::array<int, 4> corners = tets_[static_cast<std::size_t>(t)];
+        for (const int v : corners) {
+          if (!alive_[static_cast<std::size_t>(t)] || quality_[static_cast<std::size_t>(t)] >= options_.target) break;
+          if (smooth_vertex(v, stats)) is_changed = true;
+        }
+      }
+      if (!is_changed) break;
+    }
+    compact();
+    measure(stats.min_after, stats.below_after);
+    return stats;
+  }
+
+  std::vector<BoundaryTriangle> boundary() const {
+    std::vector<BoundaryTriangle> out;
+    for (std::size_t f = 0; f < faces_.size(); ++f)
+      if (face_alive_[f]) out.push_back({faces_[f], face_sides_[f][0], face_sides_[f][1]});
+    return out;
+  }
+
+ private:
+  enum class Kind : std::uint8_t { free, sliding, fixed };
+
+  // A replacement of some tets by others filling the same region.
+  struct Change {
+    double old_min = kInfinity, new_min = -kInfinity;
+    std::vector<int> removed;
+    std::vector<std::array<int, 4>> added;
+    // A boundary flip: these boundary triangles give way to the new ones (outward, outside = 0).
+    std::vector<int> removed_faces;
+    std::vector<std::array<int, 3>> added_faces;
+    std::array<int, 4> touched{-1, -1, -1, -1};  // vertices whose boundary fan changes
+  };
+
+  double quality(const std::array<int, 4>& t, int moved = -1, const Vec3& at = {}) const {
+    Vec3 p[4];
+    for (int i = 0; i < 4; ++i) p[i] = t[static_cast<std::size_t>(i)] == moved ? at : points_[static_cast<std::size_t>(t[static_cast<std::size_t>(i)])];
+    return min_dihedral_angle(p[0], p[1], p[2], p[3]);
+  }
+
+  static bool has(const std::array<int, 4>& t, int v) { return t[0] == v || t[1] == v || t[2] == v || t[3] == v; }
+
+  void measure(double& smallest, std::size_t& below) const {
+    smallest = kInfinity;
+    below = 0;
+    for (std::size_t t = 0; t < tets_.size(); ++t) {
+      if (!alive_[t]) continue;
+      smallest = std::min(smallest, quality_[t]);
+      if (quality_[t] < options_.target) ++below;
+    }
+    if (smallest == kInfinity) smallest = 0;
+  }
+
+  // Boundary and interface triangles (a face of one tet, or of two tets of different subdomains),
+  // turned so that their normal leaves the larger subdomain of the two sides; a vertex on them moves
+  // along them only if they all separate the same two subdomains and form one fan around it.
+  void classify_vertices() {
+    struct FaceUse {
+      std::array<int, 3> key;
+      int tet, face;
+    };
+    std::vector<FaceUse> uses;
+    uses.reserve(tets_.size() * 4);
+    for (std::size_t t = 0; t < tets_.size(); ++t)
+      for (int f = 0; f < 4; ++f) {
+        std::array<int, 3> key;
+        for (int i = 0; i < 3; ++i) key[static_cast<std::size_t>(i)] = tets_[t][static_cast<std::size_t>(kFace[f][i])];
+        std::sort(key.begin(), key.end());
+        uses.push_back({key, static_cast<int>(t), f});
+      }
+    std::sort(uses.begin(), uses.end(), [](const FaceUse& a, const FaceUse& b) {
+      return a.key != b.key ? a.key < b.key : a.tet < b.tet;
+    });
+    kind_.assign(points_.size(), Kind::free);
+    patch_.assign(points_.size(), {-1, -1});
+    vertex_faces_.resize(points_.size());
+    auto oriented = [this](int t, int f) {
+      const auto& q = tets_[static_cast<std::size_t>(t)];
+      return std::array<int, 3>{q[static_cast<std::size_t>(kFace[f][0])], q[static_cast<std::size_t>(kFace[f][1])],
+                                q[static_cast<std::size_t>(kFace[f][2])]};
+    };
+    for (std::size_t i = 0; i < uses.size();) {
+      std::size_t j = i + 1;
+      while (j < uses.size() && uses[j].key == uses[i].key) ++j;
+      const int t0 = uses[i].tet;
+      if (j - i > 2) {  // not a manifold: nothing there moves
+        for (const int v : uses[i].key) kind_[static_cast<std::size_t>(v)] = Kind::fixed;
+      } else {
+        int hi = subdomain_[static_cast<std::size_t>(t0)], lo = 0;
+        std::size_t from = i;
+        if (j - i == 2) {
+          const int s1 = subdomain_[static_cast<std::size_t>(uses[i + 1].tet)];
+          if (s1 == hi) {
+            i = j;
+            continue;  // inside a subdomain
+          }
+          if (s1 > hi) lo = hi, hi = s1, from = i + 1;
+          else lo = s1;
+        }
+        const std::array<int, 3> tri = oriented(uses[from].tet, uses[from].face);
+        add_face(tri, hi, lo);
+        for (const int v : tri) {
+          auto& p = patch_[static_cast<std::size_t>(v)];
+          if (p[0] < 0) p = {hi, lo};
+          else if (p[0] != hi || p[1] != lo) kind_[static_cast<std::size_t>(v)] = Kind::fixed;
+        }
+      }
+      i = j;
+    }
+    facet_floor_.assign(points_.size(), 0);
+    for (std::size_t v = 0; v < points_.size(); ++v) {
+      if (vertex_faces_[v].empty() || kind_[v] == Kind::fixed) continue;
+      reclassify(static_cast<int>(v));
+      double smallest = kInfinity;
+      for (const int f : vertex_faces_[v]) {
+        const auto& tri = faces_[static_cast<std::size_t>(f)];
+        smallest = std::min(smallest, smallest_triangle_angle(points_[static_cast<std::size_t>(tri[0])],
+                                                              points_[static_cast<std::size_t>(tri[1])],
+                                                              points_[static_cast<std::size_t>(tri[2])]));
+      }
+      facet_floor_[v] = std::min(smallest, options_.min_facet_angle);
+    }
+  }
+
+  void add_face(const std::array<int, 3>& tri, int hi, int lo) {
+    const int face = static_cast<int>(faces_.size());
+    faces_.push_back(tri);
+    face_sides_.push_back({hi, lo});
+    face_alive_.push_back(1);
+    face_normal_.push_back(unit(cross(points_[static_cast<std::size_t>(tri[1])] - points_[static_cast<std::size_t>(tri[0])],
+                                      points_[static_cast<std::size_t>(tri[2])] - points_[static_cast<std::size_t>(tri[0])])));
+    for (const int v : tri) vertex_faces_[static_cast<std::size_t>(v)].push_back(face);
+  }
+
+  void remove_face(int face) {
+    face_alive_[static_cast<std::size_t>(face)] = 0;
+    for (const int v : faces_[static_cast<std::size_t>(face)]) {
+      auto& list = vertex_faces_[static_cast<std::size_t>(v)];
+      list.erase(std::find(list.begin(), list.end(), face));
+    }
+  }
+
+  // A vertex on one patch slides along it where the patch is a smooth disc around it.
+  void reclassify(int v) {
+    kind_[static_cast<std::size_t>(v)] =
+        options_.subdomain_at && is_single_fan(v) && is_smooth(v) ? Kind::sliding : Kind::fixed;
+  }
+
+  // No crease or corner at the vertex: no two of its triangles' normals are more than 84 degrees
+  // apart (moving along a crease would round it off). Labelled-image surfaces bend sharply at thin
+  // parts without being creases; a stricter bound (60 degrees) left a third of the frog kidney's
+  // tries below 20 degrees, this one none of six, and a box's 90-degree edges stay.
+  bool is_smooth(int v) const {
+    const auto& faces = vertex_faces_[static_cast<std::size_t>(v)];
+    for (std::size_t i = 0; i < faces.size(); ++i)
+      for (std::size_t j = i + 1; j < faces.size(); ++j)
+        if (dot(face_normal_[static_cast<std::size_t>(faces[i])], face_normal_[static_cast<std::size_t>(faces[j])]) < 0.1)
+          return false;
+    return true;
+  }
+
+  // The vertex's triangles turn once around it: its link is one cycle.
+  bool is_single_fan(int v) const {
+    std::vector<std::pair<int, int>> next;  // (from, to) around v
+    if (vertex_faces_[static_cast<std::size_t>(v)].empty()) return false;
+    for (const int f : vertex_faces_[static_cast<std::size_t>(v)]) {
+      const auto& t = faces_[static_cast<std::size_t>(f)];
+      const int at = t[0] == v ? 0 : (t[1] == v ? 1 : 2);
+      next.emplace_back(t[static_cast<std::size_t>((at + 1) % 3)], t[static_cast<std::size_t>((at + 2) % 3)]);
+    }
+    std::sort(next.begin(), next.end());
+    for (std::size_t k = 1; k < next.size(); ++k)
+      if (next[k].first == next[k - 1].first) return false;
+    int at = next.front().first;
+    for (std::size_t steps = 0; steps < next.size(); ++steps) {
+      const auto it = std::lower_bound(next.begin(), next.end(), std::make_pair(at, std::numeric_limits<int>::min()));
+      if (it == next.end() || it->first != at) return false;
+      at = it->second;
+      if (at == next.front().first) return steps + 1 == next.size();
+    }
+    return false;
+  }
+
+  // --- topological changes ---
+
+  bool improve_topology(int t, SliverRemovalStats& stats) {
+    Change best;
+    bool best_is_edge = false;
+    // Interior changes are preferred to boundary flips at equal gain (a deletion's gain is infinite).
+    const std::array<int, 4> q = tets_[static_cast<std::size_t>(t)];
+    for (const auto& e : kEdge) {
+      Change c = plan_edge_removal(q[static_cast<std::size_t>(e[0])], q[static_cast<std::size_t>(e[1])], t);
+      if (c.new_min > c.old_min + kMinGain && c.new_min > best.new_min) best = std::move(c), best_is_edge = true;
+    }
+    for (int f = 0; f < 4; ++f) {
+      Change c = plan_face_flip(t, f);
+      if (c.new_min > c.old_min + kMinGain && c.new_min > best.new_min) best = std::move(c), best_is_edge = false;
+    }
+    if (best.removed.empty()) return false;
+    apply(best);
+    ++(!best.added_faces.empty() ? stats.boundary_flips : best_is_edge ? stats.edge_removals : stats.face_flips);
+    return true;
+  }
+
+  // Shewchuk's edge removal: the ring of vertices around an interior edge (a, b) is triangulated so
+  // that the smallest angle of the tets joining each triangle to a and to b is largest (dynamic
+  // programming over the polygon's sub-chains).
+  Change plan_edge_removal(int a, int b, int focus) const {
+    Change c;
+    std::vector<int> around;
+    for (const int t : vertex_tets_[static_cast<std::size_t>(a)])
+      if (has(tets_[static_cast<std::size_t>(t)], b)) around.push_back(t);
+    if (around.empty() || static_cast<int>(around.size()) > kMaxRing) return {};
+    const int s = subdomain_[static_cast<std::size_t>(around[0])];
+    // Around the edge, each tet (a, b, x, y) (turned to keep its orientation) links x to y.
+    struct Link {
+      int from, to, tet;
+    };
+    std::vector<Link> link;
+    for (const int t : around) {
+      if (subdomain_[static_cast<std::size_t>(t)] != s) return {};
+      const auto& q = tets_[static_cast<std::size_t>(t)];
+      int at_a = 0, at_b = 0;
+      for (int i = 0; i < 4; ++i) {
+        if (q[static_cast<std::size_t>(i)] == a) at_a = i;
+        if (q[static_cast<std::size_t>(i)] == b) at_b = i;
+      }
+      int rest[2], n = 0;
+      for (int i = 0; i < 4; ++i)
+        if (i != at_a && i != at_b) rest[n++] = i;
+      const int order[4] = {at_a, at_b, rest[0], rest[1]};
+      int inversions = 0;
+      for (int i = 0; i < 4; ++i)
+        for (int j = i + 1; j < 4; ++j) inversions += order[i] > order[j];
+      int x = q[static_cast<std::size_t>(rest[0])], y = q[static_cast<std::size_t>(rest[1])];
+      if (inversions % 2 != 0) std::swap(x, y);
+      link.push_back({x, y, t});
+    }
+    std::sort(link.begin(), link.end(), [](const Link& l, const Link& r) { return l.from < r.from; });
+    for (std::size_t k = 1; k < link.size(); ++k)
+      if (link[k].from == link[k - 1].from) return {};
+    auto next = [&link](int from) -> const Link* {
+      const auto it = std::lower_bound(link.begin(), link.end(), from, [](const Link& l, int v) { return l.from < v; });
+      return it != link.end() && it->from == from ? &*it : nullptr;
+    };
+    // Closed ring: every vertex starts a link. Open (an edge of the outer boundary): a chain starts
+    // at a vertex no link ends at; where two parts of the boundary touch along the edge there are
+    // several chains, and the one holding `focus` is taken.
+    std::vector<int> ends;
+    for (const auto& l : link) ends.push_back(l.to);
+    std::sort(ends.begin(), ends.end());
+    std::vector<int> starts;
+    for (const auto& l : link)
+      if (!std::binary_search(ends.begin(), ends.end(), l.from)) starts.push_back(l.from);
+    const bool is_open = !starts.empty();
+    if (is_open ? !(options_.max_surface_distance > 0) : around.size() < 3) return {};
+    std::vector<int> ring;
+    for (const int start : is_open ? starts : std::vector<int>{link.front().from}) {
+      ring = {start};
+      c.removed.clear();
+      for (const Link* l = next(start); l != nullptr && c.removed.size() < around.size(); l = next(l->to)) {
+        c.removed.push_back(l->tet);
+        if (l->to == start) break;
+        ring.push_back(l->to);
+      }
+      if (!is_open || std::find(c.removed.begin(), c.removed.end(), focus) != c.removed.end()) break;
+    }
+    if (std::find(c.removed.begin(), c.removed.end(), focus) == c.removed.end()) return {};
+    if (!is_open && c.removed.size() != around.size()) return {};
+    const int m = static_cast<int>(c.removed.size());
+    if (static_cast<int>(ring.size()) != (is_open ? m + 1 : m)) return {};
+    for (const int t : c.removed) c.old_min = std::min(c.old_min, quality_[static_cast<std::size_t>(t)]);
+    const int n = static_cast<int>(ring.size());
+    if (is_open && !plan_boundary_flip(a, b, ring, c)) return {};
+
+    // Triangle (i, k, j) of the ring, i < k < j, turns as the ring does: (i, j, k, a) and
+    // (i, k, j, b) are positive.
+    auto triangle_quality = [&](int i, int k, int j) {
+      const int ri = ring[static_cast<std::size_t>(i)], rk = ring[static_cast<std::size_t>(k)], rj = ring[static_cast<std::size_t>(j)];
+      return std::min(quality({ri, rj, rk, a}), quality({ri, rk, rj, b}));
+    };
+    const auto at = [n](int i, int j) { return static_cast<std::size_t>(i * n + j); };
+    std::vector<double> best(static_cast<std::size_t>(n * n), kInfinity);
+    std::vector<int> choice(static_cast<std::size_t>(n * n), -1);
+    for (int length = 2; length < n; ++length)
+      for (int i = 0; i + length < n; ++i) {
+        const int j = i + length;
+        double value = -kInfinity;
+        for (int k = i + 1; k < j; ++k) {
+          double v = std::min(best[at(i, k)], best[at(k, j)]);
+          if (v <= value) continue;
+          v = std::min(v, triangle_quality(i, k, j));
+          if (v > value) value = v, choice[at(i, j)] = k;
+        }
+        best[at(i, j)] = value;
+      }
+    c.new_min = best[at(0, n - 1)];
+    if (!(c.new_min > c.old_min + kMinGain)) return c;
+    std::vector<std::pair<int, int>> chains{{0, n - 1}};
+    while (!chains.empty()) {
+      const auto [i, j] = chains.back();
+      chains.pop_back();
+      if (j - i < 2) continue;
+      const int k = choice[at(i, j)];
+      const int ri = ring[static_cast<std::size_t>(i)], rk = ring[static_cast<std::size_t>(k)], rj = ring[static_cast<std::size_t>(j)];
+      c.added.push_back({ri, rj, rk, a});
+      c.added.push_back({ri, rk, rj, b});
+      chains.emplace_back(i, k);
+      chains.emplace_back(k, j);
+    }
+    if (is_open) {
+      // Only a loss of the thin tet (a, b, r0, rn) between the old and new boundary triangles: a
+      // gain would reach outside, where other parts of the mesh may lie.
+      double old_volume = 0, new_volume = 0;
+      for (const int t : c.removed) old_volume += volume(tets_[static_cast<std::size_t>(t)]);
+      for (const auto& q : c.added) new_volume += volume(q);
+      if (!(new_volume < old_volume)) c.new_min = -kInfinity;
+    }
+    return c;
+  }
+
+  double volume(const std::array<int, 4>& q) const {
+    const Vec3 p0 = points_[static_cast<std::size_t>(q[0])];
+    return dot(cross(points_[static_cast<std::size_t>(q[1])] - p0, points_[static_cast<std::size_t>(q[2])] - p0),
+               points_[static_cast<std::size_t>(q[3])] - p0) / 6;
+  }
+
+  // The boundary side of removing the outer boundary edge (a, b) whose open ring is r0..rn: the
+  // triangles (a, b, r0) and (b, a, rn) give way to (a, r0, rn) and (r0, b, rn), which must be new
+  // edges-wise, well shaped, and close to the patch.
+  bool plan_boundary_flip(int a, int b, const std::vector<int>& ring, Change& c) const {
+    const int r0 = ring.front(), rn = ring.back();
+    for (const int t : vertex_tets_[static_cast<std::size_t>(r0)])
+      if (has(tets_[static_cast<std::size_t>(t)], rn) && std::find(c.removed.begin(), c.removed.end(), t) == c.removed.end())
+        if (ring.size() > 2) return false;  // the edge r0-rn exists elsewhere
+    const int s = subdomain_[static_cast<std::size_t>(c.removed.front())];
+    double old_smallest = kInfinity;
+    for (const int r : {r0, rn}) {
+      std::array<int, 3> want{a, b, r};
+      std::sort(want.begin(), want.end());
+      for (const int f : vertex_faces_[static_cast<std::size_t>(a)]) {
+        std::array<int, 3> tri = faces_[static_cast<std::size_t>(f)];
+        std::sort(tri.begin(), tri.end());
+        if (tri != want) continue;
+        if (face_sides_[static_cast<std::size_t>(f)] != std::array<int, 2>{s, 0}) return false;
+        c.removed_faces.push_back(f);
+        const auto& corners = faces_[static_cast<std::size_t>(f)];
+        old_smallest = std::min(old_smallest, smallest_triangle_angle(point(corners[0]), point(corners[1]), point(corners[2])));
+      }
+    }
+    if (c.removed_faces.size() != 2) return false;
+    c.added_faces = {{a, r0, rn}, {r0, b, rn}};
+    const double floor = std::min(old_smallest, options_.min_facet_angle);
+    for (const auto& tri : c.added_faces) {
+      for (const int f : vertex_faces_[static_cast<std::size_t>(tri[0])]) {  // already on the boundary?
+        std::array<int, 3> x = faces_[static_cast<std::size_t>(f)], y = tri;
+        std::sort(x.begin(), x.end());
+        std::sort(y.begin(), y.end());
+        if (x == y) return false;
+      }
+      const Vec3 p0 = point(tri[0]), p1 = point(tri[1]), p2 = point(tri[2]);
+      if (smallest_triangle_angle(p0, p1, p2) < floor) return false;
+      const Vec3 centroid = (1.0 / 3) * (p0 + p1 + p2), normal = unit(cross(p1 - p0, p2 - p0));
+      const double reach = options_.max_surface_distance;
+      const int here = options_.subdomain_at(centroid);
+      if (here == s ? options_.subdomain_at(centroid + reach * normal) != 0
+                    : here != 0 || options_.subdomain_at(centroid - reach * normal) != s)
+        return false;
+    }
+    c.touched = {a, b, r0, rn};
+    return true;
+  }
+
+  const Vec3& point(int v) const { return points_[static_cast<std::size_t>(v)]; }
+
+  // The 2-3 flip: the face opposite corner f of t and the tet u across it become three tets around
+  // the edge joining their far corners.
+  Change plan_face_flip(int t, int f) const {
+    const auto& q = tets_[static_cast<std::size_t>(t)];
+    const int a = q[static_cast<std::size_t>(f)];
+    const int p = q[static_cast<std::size_t>(kFace[f][0])], r1 = q[static_cast<std::size_t>(kFace[f][1])],
+              r2 = q[static_cast<std::size_t>(kFace[f][2])];
+    int u = -1;
+    for (const int x : vertex_tets_[static_cast<std::size_t>(p)]) {
+      const auto& w = tets_[static_cast<std::size_t>(x)];
+      if (x != t && has(w, r1) && has(w, r2)) {
+        u = x;
+        break;
+      }
+    }
+    if (u < 0 || subdomain_[static_cast<std::size_t>(u)] != subdomain_[static_cast<std::size_t>(t)]) return {};
+    int b = -1;
+    for (const int v : tets_[static_cast<std::size_t>(u)])
+      if (v != p && v != r1 && v != r2) b = v;
+    Change c;
+    c.removed = {t, u};
+    c.old_min = std::min(quality_[static_cast<std::size_t>(t)], quality_[static_cast<std::size_t>(u)]);
+    // (p, r1, r2) turns counter-clockwise seen from b: (p, r1, a, b) and its turns are positive.
+    c.added = {{p, r1, a, b}, {r1, r2, a, b}, {r2, p, a, b}};
+    c.new_min = kInfinity;
+    for (const auto& n : c.added) c.new_min = std::min(c.new_min, quality(n));
+    return c;
+  }
+
+  void apply(const Change& c) {
+    const int s = subdomain_[static_cast<std::size_t>(c.removed.front())];
+    for (const int t : c.removed) {
+      alive_[static_cast<std::size_t>(t)] = 0;
+      for (const int v : tets_[static_cast<std::size_t>(t)]) {
+        auto& list = vertex_tets_[static_cast<std::size_t>(v)];
+        list.erase(std::find(list.begin(), list.end(), t));
+      }
+    }
+    for (const auto& n : c.added) {
+      const int t = static_cast<int>(tets_.size());
+      tets_.push_back(n);
+      subdomain_.push_back(s);
+      alive_.push_back(1);
+      quality_.push_back(quality(n));
+      for (const int v : n) vertex_tets_[static_cast<std::size_t>(v)].push_back(t);
+    }
+    for (const int f : c.removed_faces) remove_face(f);
+    for (const auto& tri : c.added_faces) add_face(tri, s, 0);
+    if (!c.added_faces.empty())
+      for (const int v : c.touched)
+        if (kind_[static_cast<std::size_t>(v)] != Kind::fixed) reclassify(v);
+  }
+
+  // --- vertex smoothing ---
+
+  // The smallest angle around v with v at x; -1 when a tet would invert, or when a sliding vertex's
+  // triangles would get too thin or turn.
+  double star_quality(int v, const Vec3& x) const {
+    double smallest = kInfinity;
+    for (const int t : vertex_tets_[static_cast<std::size_t>(v)])
+      smallest = std::min(smallest, quality(tets_[static_cast<std::size_t>(t)], v, x));
+    if (smallest <= 0 || kind_[static_cast<std::size_t>(v)] != Kind::sliding) return smallest;
+    for (const int f : vertex_faces_[static_cast<std::size_t>(v)]) {
+      Vec3 p[3];
+      for (int i = 0; i < 3; ++i) {
+        const int w = faces_[static_cast<std::size_t>(f)][static_cast<std::size_t>(i)];
+        p[i] = w == v ? x : points_[static_cast<std::size_t>(w)];
+      }
+      if (smallest_triangle_angle(p[0], p[1], p[2]) < facet_floor_[static_cast<std::size_t>(v)]) return -1;
+      // Far turns of the surface would show in the boundary's normals: 45 degrees at most.
+      if (dot(unit(cross(p[1] - p[0], p[2] - p[0])), face_normal_[static_cast<std::size_t>(f)]) < std::sqrt(0.5)) return -1;
+    }
+    return smallest;
+  }
+
+  Vec3 vertex_normal(int v, const Vec3& x) const {
+    Vec3 sum;
+    for (const int f : vertex_faces_[static_cast<std::size_t>(v)]) {
+      Vec3 p[3];
+      for (int i = 0; i < 3; ++i) {
+        const int w = faces_[static_cast<std::size_t>(f)][static_cast<std::size_t>(i)];
+        p[i] = w == v ? x : points_[static_cast<std::size_t>(w)];
+      }
+      sum = sum + cross(p[1] - p[0], p[2] - p[0]);
+    }
+    return unit(sum);
+  }
+
+  // Back onto the patch: bisection along the normal between the two subdomains it separates.
+  bool project(int v, const Vec3& x, const Vec3& normal, double reach, Vec3& out) const {
+    const auto [hi, lo] = patch_[static_cast<std::size_t>(v)];
+    Vec3 inside = x - reach * normal, outside = x + reach * normal;
+    if (options_.subdomain_at(inside) != hi || options_.subdomain_at(outside) != lo) return false;
+    while (norm(outside - inside) > options_.projection_tolerance) {
+      const Vec3 middle = 0.5 * (inside + outside);
+      const int s = options_.subdomain_at(middle);
+      if (s == hi) inside = middle;
+      else if (s == lo) outside = middle;
+      else return false;  // a third subdomain in between
+    }
+    out = 0.5 * (inside + outside);
+    return true;
+  }
+
+  // Hill climbing on the worst tet around v: along the gradient of its angle (then of all tets
+  // within a degree of it, then the axes), the longest step of a halving series that raises the
+  // smallest angle around v.
+  bool smooth_vertex(int v, SliverRemovalStats& stats) {
+    const Kind kind = kind_[static_cast<std::size_t>(v)];
+    if (kind == Kind::fixed) return false;
+    const auto& star = vertex_tets_[static_cast<std::size_t>(v)];
+    Vec3 x = points_[static_cast<std::size_t>(v)];
+    double shortest = kInfinity;
+    for (const int t : star)
+      for (const int w : tets_[static_cast<std::size_t>(t)])
+        if (w != v) shortest = std::min(shortest, norm(points_[static_cast<std::size_t>(w)] - x));
+    if (!(shortest > 0) || shortest == kInfinity) return false;
+    double current = star_quality(v, x);
+    if (current <= 0) return false;
+    const double h = 1e-5 * shortest;
+    bool is_moved = false;
+    for (int iteration = 0; iteration < 30; ++iteration) {
+      std::vector<double> values;
+      values.reserve(star.size());
+      for (const int t : star) values.push_back(quality(tets_[static_cast<std::size_t>(t)], v, x));
+      const double worst = *std::min_element(values.begin(), values.end());
+      auto gradient = [&](std::size_t k) {
+        const auto& q = tets_[static_cast<std::size_t>(star[k])];
+        Vec3 g;
+        for (int axis = 0; axis < 3; ++axis) {
+          Vec3 e;
+          (axis == 0 ? e.x : axis == 1 ? e.y : e.z) = h;
+          const double d = (quality(q, v, x + e) - quality(q, v, x - e)) / (2 * h);
+          (axis == 0 ? g.x : axis == 1 ? g.y : g.z) = d;
+        }
+        return g;
+      };
+      std::vector<Vec3> directions;
+      Vec3 active_sum;
+      for (std::size_t k = 0; k < star.size(); ++k) {
+        if (values[k] > worst + 1) continue;
+        const Vec3 g = unit(gradient(k));
+        if (values[k] == worst && directions.empty()) directions.push_back(g);
+        active_sum = active_sum + g;
+      }
+      directions.push_back(unit(active_sum));
+      for (int axis = 0; axis < 3; ++axis)
+        for (const double sign : {1.0, -1.0}) {
+          Vec3 e;
+          (axis == 0 ? e.x : axis == 1 ? e.y : e.z) = sign;
+          directions.push_back(e);
+        }
+      const Vec3 normal = kind == Kind::sliding ? vertex_normal(v, x) : Vec3{};
+      bool is_better = false;
+      for (Vec3 d : directions) {
+        if (kind == Kind::sliding) d = unit(d - dot(d, normal) * normal);
+        if (squared_norm(d) == 0) continue;
+        for (double step = 0.2 * shortest; step > 1e-4 * shortest; step *= 0.5) {
+          Vec3 y = x + step * d;
+          if (kind == Kind::sliding && !project(v, y, normal, 0.5 * shortest, y)) continue;
+          const double value = star_quality(v, y);
+          if (value > current + kMinGain) {
+            x = y;
+            current = value;
+            is_better = true;
+            break;
+          }
+        }
+        if (is_better) break;
+      }
+      if (!is_better) break;
+      is_moved = true;
+    }
+    if (!is_moved) return false;
+    points_[static_cast<std::size_t>(v)] = x;
+    for (const int t : star) quality_[static_cast<std::size_t>(t)] = quality(tets_[static_cast<std::size_t>(t)]);
+    ++(kind == Kind::sliding ? stats.surface_vertex_moves : stats.vertex_moves);
+    return true;
+  }
+
+  void compact() {
+    std::size_t n = 0;
+    for (std::size_t t = 0; t < tets_.size(); ++t) {
+      if (!alive_[t]) continue;
+      tets_[n] = tets_[t];
+      subdomain_[n] = subdomain_[t];
+      quality_[n] = quality_[t];
+      alive_[n] = 1;
+      ++n;
+    }
+    tets_.resize(n);
+    subdomain_.resize(n);
+    quality_.resize(n);
+    alive_.resize(n);
+  }
+
+  std::vector<Vec3>& points_;
+  std::vector<std::array<int, 4>>& tets_;
+  std::vector<int>& subdomain_;
+  const SliverRemovalOptions& options_;
+  std::vector<std::uint8_t> alive_;
+  std::vector<double> quality_;
+  std::vector<std::vector<int>> vertex_tets_;
+  std::vector<Kind> kind_;
+  std::vector<std::array<int, 2>> patch_;  // sliding vertices: (larger, smaller) subdomain of their patch
+  std::vector<std::array<int, 3>> faces_;  // boundary and interface triangles, out of the larger subdomain
+  std::vector<std::array<int, 2>> face_sides_;  // (larger, smaller) subdomain
+  std::vector<std::uint8_t> face_alive_;
+  std::vector<Vec3> face_normal_;          // their unit normals before any move
+  std::vector<std::vector<int>> vertex_faces_;
+  std::vector<double> facet_floor_;        // smallest angle a vertex's triangles may get, degrees
+};
+
+}  // namespace
+
+double min_dihedral_angle(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+  if (!(dot(cross(b - a, c - a), d - a) > 0)) return -1;
+  const Vec3 n[4] = {cross(c - b, d - b), cross(d - a, c - a), cross(b - a, d - a), cross(c - a, b - a)};
+  double length[4];
+  for (int i = 0; i < 4; ++i) {
+    length[i] = norm(n[i]);
+    if (!(length[i] > 0)) return -1;
+  }
+  // The dihedral angle at the edge two faces share is 180 degrees minus the angle of their normals.
+  double largest_cosine = -1;
+  for (int i = 0; i < 4; ++i)
+    for (int j = i + 1; j < 4; ++j)
+      largest_cosine = std::max(largest_cosine, -dot(n[i], n[j]) / (length[i] * length[j]));
+  return std::acos(std::min(largest_cosine, 1.0)) * kDegrees;
+}
+
+SliverRemovalStats remove_slivers(std::vector<Vec3>& points, std::vector<std::array<int, 4>>& tets,
+                                  std::vector<int>& subdomain, const SliverRemovalOptions& options,
+                                  std::vector<BoundaryTriangle>* boundary) {
+  Improver improver(points, tets, subdomain, options);
+  const SliverRemovalStats stats = improver.run();
+  if (boundary != nullptr) *boundary = improver.boundary();
+  return stats;
+}
+
+}  // namespace core

@@ -1,0 +1,71 @@
+#pragma once
+//! \file Raises the smallest dihedral angle of a tetrahedral mesh by local changes, after the mesher:
+//! edge removal (Shewchuk's optimal retriangulation of the ring around an edge, which includes the
+//! 3-2 flip), 2-3 flips, and vertex smoothing (hill climbing on the worst tet around the vertex).
+//!
+//! Why our own and not CGAL's sliver perturbation: CGAL keeps the mesh a restricted Delaunay
+//! triangulation and re-checks the surface after every move, which took 10-40 s on a 25k-tet frog
+//! tissue; slivers are few (a fraction of a percent of the tets) and local changes that never touch
+//! the boundary triangles fix most of them in well under a second.
+//!
+//! What stays: the interface triangles, each tet's subdomain, and every vertex where patches meet (a
+//! vertex on more than one boundary or interface patch is never moved). The outer boundary keeps its
+//! triangles unless boundary edge flips are allowed: an edge of the boundary whose tets are all of one
+//! subdomain is then removed as an interior one would be, its ring now open; the two boundary
+//! triangles at it become two across the ring's ends, and the region loses the thin tet between them
+//! (a sliver lying on the surface is simply deleted). Vertices inside a subdomain move freely; a vertex
+//! on one patch moves along it when `subdomain_at` is given, and is put back onto the patch (where
+//! `subdomain_at` changes from one side's subdomain to the other's) after every move. Every change is
+//! accepted only if it raises the smallest angle of the tets it replaces and every tet stays
+//! positive, so the mesh's smallest angle never goes down. Sequential and deterministic.
+
+#include <array>
+#include <cstddef>
+#include <functional>
+#include <vector>
+
+#include "libcore/geometry/vec3.h"
+
+namespace core {
+
+struct SliverRemovalOptions {
+  double target = 20;  //!< degrees: tets below it are worked on
+  int max_passes = 10;  //!< passes over the tets below target; stops early when a pass changes nothing
+  //! Subdomain at a point (0 = outside); empty = surface vertices stay where they are.
+  std::function<int(const Vec3&)> subdomain_at;
+  double projection_tolerance = 1e-3;  //!< mm, of the bisection that puts a vertex back on its patch
+  //! A surface vertex's move is refused if one of its boundary triangles gets an angle below this,
+  //! or below its own smallest angle before the move if that was already smaller (degrees).
+  double min_facet_angle = 25;
+  //! Boundary edge flips (below) are allowed when > 0: the new boundary triangles' centroids must lie
+  //! within this distance (mm) of the patch along their normal, and their angles obey min_facet_angle.
+  double max_surface_distance = 0;
+};
+
+//! A boundary or interface triangle; its normal (right hand) leaves `inner`, the larger subdomain of
+//! its two sides, towards `outer` (0 = outside).
+struct BoundaryTriangle {
+  std::array<int, 3> corners;
+  int inner = 0, outer = 0;
+};
+
+struct SliverRemovalStats {
+  double min_before = 0, min_after = 0;     //!< smallest dihedral angle, degrees
+  std::size_t below_before = 0, below_after = 0;  //!< tets below the target
+  std::size_t edge_removals = 0, face_flips = 0, vertex_moves = 0, surface_vertex_moves = 0;
+  std::size_t boundary_flips = 0;  //!< edge removals on the outer boundary (they change its triangles)
+  int passes = 0;
+};
+
+//! Smallest dihedral angle of tet (a, b, c, d), degrees; -1 when it is not positively oriented (d on
+//! the side of (a, b, c) from which they turn counter-clockwise) or flat.
+double min_dihedral_angle(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
+
+//! \brief Improves the tets below `options.target` in place. Tets must be positively oriented; points
+//!   may move and tets change (their count too), `subdomain` follows the tets.
+//! \param boundary when set, receives the boundary and interface triangles of the result
+SliverRemovalStats remove_slivers(std::vector<Vec3>& points, std::vector<std::array<int, 4>>& tets,
+                                  std::vector<int>& subdomain, const SliverRemovalOptions& options,
+                                  std::vector<BoundaryTriangle>* boundary = nullptr);
+
+}  // namespace core

@@ -1,0 +1,358 @@
+// Sliver removal: the angle function against exact values, each local change on a hand-built case
+// whose best configuration is computed here independently, vertex smoothing inside and along a
+// surface, and TetGen meshes of a sphere (full of slivers without quality switches) for the
+// invariants: a conforming mesh of positive tets, a closed boundary on the sphere, the same volume
+// up to the surface slivers removed, a smallest angle that never goes down, and determinism.
+
+#include "libcore/tetmesh/sliver_removal.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+
+#include "libcore/surface/shell_nesting.h"
+#include "libcore/tetmesh/meshable_surface.h"
+#include "libcore/tetmesh/surface_plc.h"
+#include "libcore/tetmesh/tetrahedralize.h"
+#include "tests/support/surface_shapes.h"
+
+namespace {
+
+using core::Vec3;
+using Tets = std::vector<std::array<int, 4>>;
+
+const double kPi = std::acos(-1.0);
+
+// The smallest dihedral angle from the six edges' face pairs, by the angle between the faces'
+// in-plane perpendiculars to the edge (another construction than the library's normals).
+double reference_min_dihedral(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+  const Vec3 p[4] = {a, b, c, d};
+  double smallest = 180;
+  for (int i = 0; i < 4; ++i)
+    for (int j = i + 1; j < 4; ++j) {
+      int k = 0;
+      while (k == i || k == j) ++k;
+      int l = 6 - i - j - k;
+      const Vec3 e = p[j] - p[i];
+      auto perpendicular = [&](const Vec3& q) {
+        const Vec3 w = q - p[i];
+        return w - (dot(w, e) / dot(e, e)) * e;
+      };
+      const Vec3 u = perpendicular(p[k]), w = perpendicular(p[l]);
+      smallest = std::min(smallest, std::acos(dot(u, w) / (norm(u) * norm(w))) * 180 / kPi);
+    }
+  return smallest;
+}
+
+double volume(const std::vector<Vec3>& p, const std::array<int, 4>& t) {
+  const Vec3 a = p[static_cast<std::size_t>(t[0])];
+  return dot(cross(p[static_cast<std::size_t>(t[1])] - a, p[static_cast<std::size_t>(t[2])] - a),
+             p[static_cast<std::size_t>(t[3])] - a) / 6;
+}
+
+double total_volume(const std::vector<Vec3>& p, const Tets& tets) {
+  double v = 0;
+  for (const auto& t : tets) v += volume(p, t);
+  return v;
+}
+
+double smallest_angle(const std::vector<Vec3>& p, const Tets& tets) {
+  double smallest = 180;
+  for (const auto& t : tets)
+    smallest = std::min(smallest, reference_min_dihedral(p[static_cast<std::size_t>(t[0])], p[static_cast<std::size_t>(t[1])],
+                                                         p[static_cast<std::size_t>(t[2])], p[static_cast<std::size_t>(t[3])]));
+  return smallest;
+}
+
+// A positive tet from four corners: the last two swapped when needed.
+std::array<int, 4> positive(const std::vector<Vec3>& p, std::array<int, 4> t) {
+  if (volume(p, t) < 0) std::swap(t[2], t[3]);
+  return t;
+}
+
+// Faces used once (the boundary), as sorted triples, and a check that none is used more than twice.
+std::set<std::array<int, 3>> boundary_faces(const Tets& tets) {
+  std::map<std::array<int, 3>, int> uses;
+  for (const auto& t : tets)
+    for (int skip = 0; skip < 4; ++skip) {
+      std::array<int, 3> f;
+      int n = 0;
+      for (int i = 0; i < 4; ++i)
+        if (i != skip) f[static_cast<std::size_t>(n++)] = t[static_cast<std::size_t>(i)];
+      std::sort(f.begin(), f.end());
+      ++uses[f];
+    }
+  std::set<std::array<int, 3>> out;
+  for (const auto& [f, n] : uses) {
+    EXPECT_LE(n, 2) << "a face in more than two tets";
+    if (n == 1) out.insert(f);
+  }
+  return out;
+}
+
+TEST(MinDihedralAngle, ExactValues) {
+  const double regular = std::acos(1.0 / 3) * 180 / kPi;  // 70.528779...
+  const Vec3 r[4] = {{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}};
+  EXPECT_NEAR(core::min_dihedral_angle(r[0], r[1], r[3], r[2]), regular, 1e-9);
+  EXPECT_EQ(core::min_dihedral_angle(r[0], r[1], r[2], r[3]), -1);  // inverted
+  // The right-corner tet: 90 degrees at the axes, acos(1/sqrt(3)) = 54.7356 at the slanted face.
+  EXPECT_NEAR(core::min_dihedral_angle({0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}), std::acos(1 / std::sqrt(3.0)) * 180 / kPi,
+              1e-9);
+  EXPECT_EQ(core::min_dihedral_angle({0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}), -1);  // flat
+  // A sliver: four points near a square, against the reference construction.
+  const Vec3 s[4] = {{0, 0, 0}, {1, 0, 0.05}, {1, 1, 0}, {0, 1, 0.05}};
+  const double expected = reference_min_dihedral(s[0], s[1], s[2], s[3]);
+  const double got = std::max(core::min_dihedral_angle(s[0], s[1], s[2], s[3]), core::min_dihedral_angle(s[0], s[1], s[3], s[2]));
+  EXPECT_NEAR(got, expected, 1e-9);
+  EXPECT_LT(got, 10);
+}
+
+// A triangle r0 r1 r2 of circumradius 1 in z = 0 and apexes at z = +h and -h: two tets on the
+// triangle, or three around the axis edge. For h = 1 two are better (63.43 against 39.23 degrees),
+// for h = 0.3 three (61.93 against 30.96).
+struct Bipyramid {
+  std::vector<Vec3> points;
+  Tets two, three;
+};
+
+Bipyramid bipyramid(double h) {
+  Bipyramid b;
+  for (const double degrees : {90.0, 210.0, 330.0})
+    b.points.push_back({std::cos(degrees * kPi / 180), std::sin(degrees * kPi / 180), 0});
+  b.points.push_back({0, 0, h});   // 3
+  b.points.push_back({0, 0, -h});  // 4
+  b.two = {positive(b.points, {0, 1, 2, 3}), positive(b.points, {0, 1, 2, 4})};
+  for (int i = 0; i < 3; ++i) b.three.push_back(positive(b.points, {3, 4, i, (i + 1) % 3}));
+  return b;
+}
+
+TEST(SliverRemoval, EdgeRemovalTakesTheBetterTwoTets) {
+  Bipyramid b = bipyramid(1.0);
+  const double two = smallest_angle(b.points, b.two), three = smallest_angle(b.points, b.three);
+  ASSERT_GT(two, three + 10);
+  Tets tets = b.three;
+  std::vector<int> subdomain(tets.size(), 1);
+  core::SliverRemovalOptions options;
+  options.target = 70;  // every tet is worked on
+  const core::SliverRemovalStats stats = core::remove_slivers(b.points, tets, subdomain, options);
+  EXPECT_EQ(stats.edge_removals, 1u);
+  ASSERT_EQ(tets.size(), 2u);
+  EXPECT_NEAR(smallest_angle(b.points, tets), two, 1e-9);
+  EXPECT_NEAR(stats.min_after, two, 1e-9);
+  EXPECT_NEAR(stats.min_before, three, 1e-9);
+  EXPECT_NEAR(total_volume(b.points, tets), total_volume(b.points, b.three), 1e-12);
+  for (const auto& t : tets) EXPECT_GT(volume(b.points, t), 0);
+  EXPECT_EQ(subdomain, std::vector<int>(2, 1));
+}
+
+TEST(SliverRemoval, FaceFlipTakesTheBetterThreeTets) {
+  Bipyramid b = bipyramid(0.3);
+  const double two = smallest_angle(b.points, b.two), three = smallest_angle(b.points, b.three);
+  ASSERT_GT(three, two + 10);
+  Tets tets = b.two;
+  std::vector<int> subdomain(tets.size(), 7);
+  core::SliverRemovalOptions options;
+  options.target = 70;
+  const core::SliverRemovalStats stats = core::remove_slivers(b.points, tets, subdomain, options);
+  EXPECT_EQ(stats.face_flips, 1u);
+  ASSERT_EQ(tets.size(), 3u);
+  EXPECT_NEAR(smallest_angle(b.points, tets), three, 1e-9);
+  EXPECT_NEAR(total_volume(b.points, tets), total_volume(b.points, b.two), 1e-12);
+  EXPECT_EQ(subdomain, std::vector<int>(3, 7));
+}
+
+TEST(SliverRemoval, NoFlipAcrossSubdomains) {
+  // The same two tets, but of two subdomains: their face is an interface and stays.
+  Bipyramid b = bipyramid(0.3);
+  Tets tets = b.two;
+  std::vector<int> subdomain{1, 2};
+  core::SliverRemovalOptions options;
+  options.target = 70;
+  const core::SliverRemovalStats stats = core::remove_slivers(b.points, tets, subdomain, options);
+  EXPECT_EQ(stats.face_flips + stats.edge_removals, 0u);
+  EXPECT_EQ(tets, b.two);
+}
+
+// The unit cube's 8 corners and a centre point p: each face split along a diagonal, each half joined
+// to p (12 tets).
+struct StarCube {
+  std::vector<Vec3> points;
+  Tets tets;
+};
+
+StarCube star_cube(const Vec3& centre) {
+  StarCube c;
+  for (int n = 0; n < 8; ++n) c.points.push_back({double(n & 1), double((n >> 1) & 1), double((n >> 2) & 1)});
+  c.points.push_back(centre);  // 8
+  const int faces[6][4] = {{0, 1, 3, 2}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 3, 7, 6}, {0, 2, 6, 4}, {1, 3, 7, 5}};
+  for (const auto& f : faces) {
+    c.tets.push_back(positive(c.points, {f[0], f[1], f[2], 8}));
+    c.tets.push_back(positive(c.points, {f[0], f[2], f[3], 8}));
+  }
+  return c;
+}
+
+TEST(SliverRemoval, InteriorVertexMovesOffAFace) {
+  StarCube c = star_cube({0.45, 0.55, 0.04});  // near the bottom face: its two tets are flat
+  const std::vector<Vec3> corners(c.points.begin(), c.points.begin() + 8);
+  const double before = smallest_angle(c.points, c.tets);
+  const double centred = smallest_angle(star_cube({0.5, 0.5, 0.5}).points, star_cube({0.5, 0.5, 0.5}).tets);
+  ASSERT_LT(before, 10);
+  const std::set<std::array<int, 3>> boundary = boundary_faces(c.tets);
+  std::vector<int> subdomain(c.tets.size(), 1);
+  core::SliverRemovalOptions options;
+  options.target = 60;
+  const core::SliverRemovalStats stats = core::remove_slivers(c.points, c.tets, subdomain, options);
+  EXPECT_GE(stats.vertex_moves, 1u);
+  // The cube's corners have no subdomain function to slide along: they stay, and so does the boundary.
+  EXPECT_EQ(std::vector<Vec3>(c.points.begin(), c.points.begin() + 8), corners);
+  EXPECT_EQ(boundary_faces(c.tets), boundary);
+  EXPECT_NEAR(total_volume(c.points, c.tets), 1.0, 1e-12);
+  for (const auto& t : c.tets) EXPECT_GT(volume(c.points, t), 0);
+  // Hill climbing gets within a few degrees of the centred star's angle (35.26 degrees) or beyond.
+  EXPECT_GT(smallest_angle(c.points, c.tets), centred - 3) << "centred " << centred;
+  EXPECT_NEAR(stats.min_after, smallest_angle(c.points, c.tets), 1e-9);
+}
+
+// A box [0, 2] x [0, 2] x [0, 1] of 2 x 2 x 1 cubes, each cut into 6 tets around its main diagonal.
+struct Box {
+  std::vector<Vec3> points;
+  Tets tets;
+};
+
+Box box() {
+  Box b;
+  auto id = [](int i, int j, int k) { return i + 3 * (j + 3 * k); };
+  for (int k = 0; k < 2; ++k)
+    for (int j = 0; j < 3; ++j)
+      for (int i = 0; i < 3; ++i) b.points.push_back({double(i), double(j), double(k)});
+  const int paths[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+  for (int j = 0; j < 2; ++j)
+    for (int i = 0; i < 2; ++i)
+      for (const auto& path : paths) {
+        int at[3] = {i, j, 0};
+        std::array<int, 4> t;
+        t[0] = id(at[0], at[1], at[2]);
+        for (int s = 0; s < 3; ++s) {
+          ++at[path[s]];
+          t[static_cast<std::size_t>(s + 1)] = id(at[0], at[1], at[2]);
+        }
+        b.tets.push_back(positive(b.points, t));
+      }
+  return b;
+}
+
+int inside_box(const Vec3& p) { return p.x > 0 && p.x < 2 && p.y > 0 && p.y < 2 && p.z > 0 && p.z < 1 ? 1 : 0; }
+
+TEST(SliverRemoval, SurfaceVertexSlidesAlongThePatch) {
+  Box b = box();
+  const int top_centre = 1 + 3 * (1 + 3 * 1);
+  b.points[static_cast<std::size_t>(top_centre)] = {1.85, 1.1, 1};  // slid towards an edge of the top
+  const double before = smallest_angle(b.points, b.tets);
+  std::vector<int> subdomain(b.tets.size(), 1);
+  core::SliverRemovalOptions options;
+  options.target = 30;
+  options.subdomain_at = inside_box;
+  options.projection_tolerance = 1e-6;
+  const core::SliverRemovalStats stats = core::remove_slivers(b.points, b.tets, subdomain, options);
+  EXPECT_GE(stats.surface_vertex_moves, 1u);
+  const Vec3 moved = b.points[static_cast<std::size_t>(top_centre)];
+  EXPECT_NEAR(moved.z, 1.0, 1e-6);  // still on the top face
+  EXPECT_LT(moved.x, 1.85);
+  EXPECT_GT(smallest_angle(b.points, b.tets), before + 5);
+  for (const Vec3& p : b.points)  // every point on the box's surface
+    EXPECT_NEAR(std::min({p.x, 2 - p.x, p.y, 2 - p.y, p.z, 1 - p.z}), 0.0, 1e-6);
+  EXPECT_NEAR(total_volume(b.points, b.tets), 4.0, 1e-9);
+}
+
+// TetGen on an icosphere without quality switches: slivers everywhere.
+struct SphereMesh {
+  std::vector<Vec3> points;
+  Tets tets;
+};
+
+SphereMesh tetgen_sphere(int levels, const std::string& switches) {
+  const core::SurfaceMesh sphere = test::icosphere(levels, 5.0);
+  const core::ShellNesting nesting = core::nest_shells(sphere);
+  const core::SurfacePlc plc = core::surface_to_plc(sphere, nesting, {});
+  core::TetgenParams params;
+  params.switches = switches;
+  const core::TetgenResult r = core::tetrahedralize(plc.plc, params, "sphere");
+  return {r.mesh.points, r.mesh.tets};
+}
+
+// The icosphere's vertices lie on the sphere of radius 5 (TetGen adds none to the boundary with Y):
+// sliding keeps them on it.
+int inside_sphere(const Vec3& p) { return norm(p) < 5.0 ? 1 : 0; }
+
+TEST(SliverRemoval, TetgenSphereInvariants) {
+  SphereMesh m = tetgen_sphere(3, "pYa0.5O0");
+  const std::vector<Vec3> points_before = m.points;
+  const Tets tets_before = m.tets;
+  std::vector<int> subdomain(m.tets.size(), 1);
+  const double volume_before = total_volume(m.points, m.tets);
+  core::SliverRemovalOptions options;
+  options.target = 20;
+  options.subdomain_at = inside_sphere;
+  options.projection_tolerance = 1e-6;
+  options.max_surface_distance = 0.5;
+  std::vector<core::BoundaryTriangle> boundary;
+  const core::SliverRemovalStats stats = core::remove_slivers(m.points, m.tets, subdomain, options, &boundary);
+  ASSERT_GT(stats.below_before, 20u) << "TetGen without q should leave slivers";
+  EXPECT_LT(stats.below_after, stats.below_before / 4);
+  EXPECT_GE(stats.min_after, stats.min_before);
+  EXPECT_NEAR(stats.min_after, smallest_angle(m.points, m.tets), 1e-6);
+  EXPECT_GT(stats.edge_removals, 0u);
+  for (const auto& t : m.tets) ASSERT_GT(volume(m.points, t), 0);
+  EXPECT_EQ(subdomain, std::vector<int>(m.tets.size(), 1));
+  // The boundary it reports is the mesh's: the faces used once, outward, each edge in two.
+  const std::set<std::array<int, 3>> faces = boundary_faces(m.tets);
+  ASSERT_EQ(boundary.size(), faces.size());
+  std::map<std::pair<int, int>, int> edge_uses;
+  double enclosed = 0;
+  for (const auto& f : boundary) {
+    std::array<int, 3> key = f.corners;
+    std::sort(key.begin(), key.end());
+    EXPECT_TRUE(faces.count(key)) << "a reported face that no single tet has";
+    EXPECT_EQ(f.inner, 1);
+    EXPECT_EQ(f.outer, 0);
+    const Vec3 a = m.points[static_cast<std::size_t>(f.corners[0])], b = m.points[static_cast<std::size_t>(f.corners[1])],
+               c = m.points[static_cast<std::size_t>(f.corners[2])];
+    enclosed += dot(a, cross(b, c)) / 6;
+    for (int i = 0; i < 3; ++i) ++edge_uses[std::minmax(f.corners[static_cast<std::size_t>(i)], f.corners[static_cast<std::size_t>((i + 1) % 3)])];
+  }
+  for (const auto& [edge, n] : edge_uses) EXPECT_EQ(n, 2);
+  EXPECT_NEAR(enclosed, total_volume(m.points, m.tets), 1e-9 * volume_before);  // outward, and closed
+  // Boundary vertices stay on the sphere; interior moves and flips keep the volume, and boundary flips
+  // only cut thin surface slivers.
+  for (const auto& f : boundary)
+    for (const int v : f.corners) EXPECT_NEAR(norm(m.points[static_cast<std::size_t>(v)]), 5.0, 1e-5);
+  EXPECT_LE(total_volume(m.points, m.tets), volume_before * (1 + 1e-9));
+  EXPECT_GT(total_volume(m.points, m.tets), volume_before * 0.99);
+
+  // Deterministic: the same input gives the same result.
+  SphereMesh again{points_before, tets_before};
+  std::vector<int> subdomain_again(again.tets.size(), 1);
+  core::remove_slivers(again.points, again.tets, subdomain_again, options);
+  EXPECT_EQ(again.tets, m.tets);
+  EXPECT_EQ(again.points, m.points);
+}
+
+TEST(SliverRemoval, WithoutBoundaryFlipsTheBoundaryStays) {
+  SphereMesh m = tetgen_sphere(2, "pYa1O0");
+  const std::set<std::array<int, 3>> before = boundary_faces(m.tets);
+  std::vector<int> subdomain(m.tets.size(), 1);
+  const double volume_before = total_volume(m.points, m.tets);
+  core::SliverRemovalOptions options;
+  options.target = 20;  // no subdomain function, no boundary flips: only interior changes
+  const core::SliverRemovalStats stats = core::remove_slivers(m.points, m.tets, subdomain, options);
+  EXPECT_EQ(stats.boundary_flips + stats.surface_vertex_moves, 0u);
+  EXPECT_EQ(boundary_faces(m.tets), before);
+  EXPECT_NEAR(total_volume(m.points, m.tets), volume_before, 1e-9 * volume_before);
+  EXPECT_GE(stats.min_after, stats.min_before);
+}
+
+}  // namespace

@@ -6,6 +6,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Labeled_mesh_domain_3.h>
 #include <CGAL/Mesh_complex_3_in_triangulation_3.h>
+#include <CGAL/Mesh_3/Dump_c3t3.h>
 #include <CGAL/Mesh_criteria_3.h>
 #include <CGAL/Mesh_triangulation_3.h>
 #include <CGAL/exude_mesh_3.h>
@@ -24,10 +25,8 @@
 #include "libcore/errors.h"
 #include "libcore/util/seconds_since.h"
 
-namespace core::detail {
-
-namespace {
-
+// The Mesh_3 types, in a namespace of their own so that the specialisation below can name them.
+namespace core::detail::mesh3 {
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Domain = CGAL::Labeled_mesh_domain_3<Kernel>;
 using Triangulation = CGAL::Mesh_triangulation_3<Domain, CGAL::Default, CGAL::Sequential_tag>::type;
@@ -35,6 +34,27 @@ using C3t3 = CGAL::Mesh_complex_3_in_triangulation_3<Triangulation>;
 using Criteria = CGAL::Mesh_criteria_3<Triangulation>;
 using Point = Kernel::Point_3;
 using FT = Kernel::FT;
+}  // namespace core::detail::mesh3
+
+// CGAL 5.5 writes the whole complex to dump-bug.mesh and dump-bug.binary.cgal in the working folder
+// (375 MB on the whole frog) before it throws "already inserted on surface" from the facet
+// refinement. A tool must not leave such files: the dump does nothing here, the error still comes.
+namespace CGAL {
+template <>
+struct Dump_c3t3<core::detail::mesh3::C3t3, true> {
+  void dump_c3t3(const core::detail::mesh3::C3t3&, const std::string&) const {}
+};
+template <>
+struct Dump_c3t3<core::detail::mesh3::C3t3, false> {
+  void dump_c3t3(const core::detail::mesh3::C3t3&, const std::string&) const {}
+};
+}  // namespace CGAL
+
+namespace core::detail {
+
+using namespace mesh3;
+
+namespace {
 
 std::size_t voxel_offset(const LabelBlock& block, int i, int j, int k) {
   return static_cast<std::size_t>(i) +
@@ -290,7 +310,12 @@ CgalMesh cgal_mesh_labels(const LabelBlock& block, const CgalCriteria& criteria,
   } catch (const core::Error&) {
     throw;
   } catch (const std::exception& e) {
-    throw ProcessingError(std::string("CGAL Mesh_3 failed: ") + e.what());
+    // CGAL's messages span lines ("CGAL ERROR: assertion violation!\nFile: ...\nLine: ..."): one line.
+    std::string what = e.what();
+    while (!what.empty() && (what.back() == '\n' || what.back() == ' ')) what.pop_back();
+    for (char& ch : what)
+      if (ch == '\n') ch = ' ';
+    throw ProcessingError("CGAL Mesh_3 failed: " + what);
   }
 }
 

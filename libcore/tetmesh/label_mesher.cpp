@@ -370,13 +370,24 @@ LabelMeshResult mesh_labels(const Volume& volume, const LabelMeshParams& params,
   result.prepare_seconds = seconds_since(prepare_start);
 
   // Tries: the first that reaches the wanted angle ends them; otherwise the best one is kept.
+  // A try that CGAL stops (its refinement asserted "already inserted on surface" on the whole frog
+  // for one seed) is reported and the next seed tried.
   CgalMesh best;
   WorldMesh best_world;
+  std::string last_error;
   for (int t = 0; t < params.tries; ++t) {
     const auto start = std::chrono::steady_clock::now();
     MeshTry mesh_try;
     mesh_try.seed = params.seed + static_cast<unsigned>(t);
-    CgalMesh m = detail::cgal_mesh_labels(b, criteria, seeds, plan, mesh_try.seed);
+    CgalMesh m;
+    try {
+      m = detail::cgal_mesh_labels(b, criteria, seeds, plan, mesh_try.seed);
+    } catch (const ProcessingError& e) {
+      mesh_try.error = last_error = e.what();
+      mesh_try.seconds = seconds_since(start);
+      result.tries.push_back(mesh_try);
+      continue;
+    }
     if (params.min_dihedral > 0 && params.sliver_removal) {
       const auto removal_start = std::chrono::steady_clock::now();
       SliverRemovalOptions removal;
@@ -404,7 +415,7 @@ LabelMeshResult mesh_labels(const Volume& volume, const LabelMeshParams& params,
     for (const auto& phase : m.phases) mesh_try.phases.push_back({phase.name, phase.seconds});
     mesh_try.seconds = seconds_since(start);
     result.tries.push_back(mesh_try);
-    const bool is_better = t == 0 || (!m.tets.empty() && (best.tets.empty() || w.min_dihedral > best_world.min_dihedral));
+    const bool is_better = !m.tets.empty() && (best.tets.empty() || w.min_dihedral > best_world.min_dihedral);
     if (is_better) {
       best = std::move(m);
       best_world = std::move(w);
@@ -412,7 +423,8 @@ LabelMeshResult mesh_labels(const Volume& volume, const LabelMeshParams& params,
     }
     if (!best.tets.empty() && best_world.min_dihedral >= params.min_dihedral) break;
   }
-  if (best.tets.empty()) throw ProcessingError("CGAL Mesh_3 produced no tetrahedron", {name});
+  if (best.tets.empty())
+    throw ProcessingError(last_error.empty() ? "CGAL Mesh_3 produced no tetrahedron" : last_error, {name});
   result.initial_points = best.initial_points;
 
   // The mesh: labels as region attributes, faces into the mesh for TetGen's .face.

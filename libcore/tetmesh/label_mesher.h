@@ -84,6 +84,7 @@ struct MeshTry {
   double seconds = 0;
   std::vector<MeshPhase> phases;
   SliverRemovalStats sliver_removal;
+  std::string error;  //!< why CGAL stopped this try (then it has no mesh), empty when it did not
 };
 
 struct LabelMeshResult {

@@ -109,6 +109,8 @@ class Improver {
     // A boundary flip: these boundary triangles give way to the new ones (outward, outside = 0).
     std::vector<int> removed_faces;
     std::vector<std::array<int, 3>> added_faces;
+    std::array<int, 2> added_face_sides{0, 0};  // (larger, smaller) subdomain of the added faces
+    std::vector<int> added_subdomain;          // per added tet
     std::array<int, 4> touched{-1, -1, -1, -1};  // vertices whose boundary fan changes
   };
 
@@ -278,7 +280,8 @@ class Improver {
     }
     if (best.removed.empty()) return false;
     apply(best);
-    ++(!best.added_faces.empty() ? stats.boundary_flips : best_is_edge ? stats.edge_removals : stats.face_flips);
+    if (best.added_faces.empty()) ++(best_is_edge ? stats.edge_removals : stats.face_flips);
+    else ++(best.added_face_sides[1] == 0 ? stats.boundary_flips : stats.interface_flips);
     return true;
   }
 
@@ -292,13 +295,21 @@ class Improver {
       if (has(tets_[static_cast<std::size_t>(t)], b)) around.push_back(t);
     if (around.empty() || static_cast<int>(around.size()) > kMaxRing) return {};
     const int s = subdomain_[static_cast<std::size_t>(around[0])];
+    int other = s;  // a second subdomain around the edge: the edge lies on an interface
+    for (const int t : around) {
+      const int st = subdomain_[static_cast<std::size_t>(t)];
+      if (st == s) continue;
+      if (other != s && st != other) return {};  // three subdomains meet at the edge
+      other = st;
+    }
+    const bool is_interface = other != s;
+    if (is_interface && !(options_.max_surface_distance > 0 && options_.subdomain_at)) return {};
     // Around the edge, each tet (a, b, x, y) (turned to keep its orientation) links x to y.
     struct Link {
       int from, to, tet;
     };
     std::vector<Link> link;
     for (const int t : around) {
-      if (subdomain_[static_cast<std::size_t>(t)] != s) return {};
       const auto& q = tets_[static_cast<std::size_t>(t)];
       int at_a = 0, at_b = 0;
       for (int i = 0; i < 4; ++i) {
@@ -333,7 +344,7 @@ class Improver {
     for (const auto& l : link)
       if (!std::binary_search(ends.begin(), ends.end(), l.from)) starts.push_back(l.from);
     const bool is_open = !starts.empty();
-    if (is_open ? !(options_.max_surface_distance > 0) : around.size() < 3) return {};
+    if (is_open ? !(options_.max_surface_distance > 0) || is_interface : around.size() < 3) return {};
     std::vector<int> ring;
     for (const int start : is_open ? starts : std::vector<int>{link.front().from}) {
       ring = {start};
@@ -350,9 +361,26 @@ class Improver {
     const int m = static_cast<int>(c.removed.size());
     if (static_cast<int>(ring.size()) != (is_open ? m + 1 : m)) return {};
     for (const int t : c.removed) c.old_min = std::min(c.old_min, quality_[static_cast<std::size_t>(t)]);
-    const int n = static_cast<int>(ring.size());
-    if (is_open && !plan_boundary_flip(a, b, ring, c)) return {};
+    if (is_interface) return plan_interface_flip(a, b, ring, std::move(c));
+    if (is_open && !plan_boundary_flip(a, b, ring.front(), ring.back(), s, 0, c)) return {};
+    c.new_min = triangulate_ring(a, b, ring, s, c);
+    if (!(c.new_min > c.old_min + kMinGain)) return c;
+    if (is_open) {
+      // Only a loss of the thin tet (a, b, r0, rn) between the old and new boundary triangles: a
+      // gain would reach outside, where other parts of the mesh may lie.
+      double old_volume = 0, new_volume = 0;
+      for (const int t : c.removed) old_volume += volume(tets_[static_cast<std::size_t>(t)]);
+      for (const auto& q : c.added) new_volume += volume(q);
+      if (!(new_volume < old_volume)) c.new_min = -kInfinity;
+    }
+    return c;
+  }
 
+  // Shewchuk's triangulation of the polygon `ring` (closed by the edge from its last vertex to its
+  // first) whose tets to a and to b have the largest smallest angle, by dynamic programming over
+  // its sub-chains. Adds them to c with subdomain s; returns that angle (+inf for two vertices).
+  double triangulate_ring(int a, int b, const std::vector<int>& ring, int s, Change& c) const {
+    const int n = static_cast<int>(ring.size());
     // Triangle (i, k, j) of the ring, i < k < j, turns as the ring does: (i, j, k, a) and
     // (i, k, j, b) are positive.
     auto triangle_quality = [&](int i, int k, int j) {
@@ -374,8 +402,8 @@ class Improver {
         }
         best[at(i, j)] = value;
       }
-    c.new_min = best[at(0, n - 1)];
-    if (!(c.new_min > c.old_min + kMinGain)) return c;
+    const double result = n >= 2 ? best[at(0, n - 1)] : -kInfinity;
+    if (!(result > c.old_min + kMinGain)) return result;
     std::vector<std::pair<int, int>> chains{{0, n - 1}};
     while (!chains.empty()) {
       const auto [i, j] = chains.back();
@@ -385,17 +413,36 @@ class Improver {
       const int ri = ring[static_cast<std::size_t>(i)], rk = ring[static_cast<std::size_t>(k)], rj = ring[static_cast<std::size_t>(j)];
       c.added.push_back({ri, rj, rk, a});
       c.added.push_back({ri, rk, rj, b});
+      c.added_subdomain.push_back(s);
+      c.added_subdomain.push_back(s);
       chains.emplace_back(i, k);
       chains.emplace_back(k, j);
     }
-    if (is_open) {
-      // Only a loss of the thin tet (a, b, r0, rn) between the old and new boundary triangles: a
-      // gain would reach outside, where other parts of the mesh may lie.
-      double old_volume = 0, new_volume = 0;
-      for (const int t : c.removed) old_volume += volume(tets_[static_cast<std::size_t>(t)]);
-      for (const auto& q : c.added) new_volume += volume(q);
-      if (!(new_volume < old_volume)) c.new_min = -kInfinity;
-    }
+    return result;
+  }
+
+  // An edge on the interface of two subdomains: its closed ring splits into two arcs, one per
+  // subdomain. Each arc's polygon (closed by the chord between the arc's ends) is triangulated on
+  // its own, so the interface now runs along the chord: the thin tet (a, b, end, end) changes sides.
+  // The union of the tets is the same; only the interface moves, within the surface distance.
+  Change plan_interface_flip(int a, int b, std::vector<int> ring, Change c) const {
+    const int m = static_cast<int>(ring.size());
+    auto sub = [&](int i) { return subdomain_[static_cast<std::size_t>(c.removed[static_cast<std::size_t>((i % m + m) % m)])]; };
+    std::vector<int> changes;
+    for (int i = 0; i < m; ++i)
+      if (sub(i) != sub(i - 1)) changes.push_back(i);
+    if (changes.size() != 2) return {};  // the subdomains alternate around the edge
+    std::rotate(ring.begin(), ring.begin() + changes[0], ring.end());
+    std::rotate(c.removed.begin(), c.removed.begin() + changes[0], c.removed.end());
+    const int q = changes[1] - changes[0];
+    const int first = subdomain_[static_cast<std::size_t>(c.removed.front())];
+    const int second = subdomain_[static_cast<std::size_t>(c.removed[static_cast<std::size_t>(q)])];
+    const std::vector<int> arc1(ring.begin(), ring.begin() + q + 1);
+    std::vector<int> arc2(ring.begin() + q, ring.end());
+    arc2.push_back(ring.front());
+    if (!plan_boundary_flip(a, b, arc1.front(), arc1.back(), first, second, c)) return {};
+    c.new_min = std::min(triangulate_ring(a, b, arc1, first, c), triangulate_ring(a, b, arc2, second, c));
+    if (!(c.new_min > c.old_min + kMinGain)) return c;
     return c;
   }
 
@@ -405,15 +452,20 @@ class Improver {
                points_[static_cast<std::size_t>(q[3])] - p0) / 6;
   }
 
-  // The boundary side of removing the outer boundary edge (a, b) whose open ring is r0..rn: the
-  // triangles (a, b, r0) and (b, a, rn) give way to (a, r0, rn) and (r0, b, rn), which must be new
-  // edges-wise, well shaped, and close to the patch.
-  bool plan_boundary_flip(int a, int b, const std::vector<int>& ring, Change& c) const {
-    const int r0 = ring.front(), rn = ring.back();
-    for (const int t : vertex_tets_[static_cast<std::size_t>(r0)])
-      if (has(tets_[static_cast<std::size_t>(t)], rn) && std::find(c.removed.begin(), c.removed.end(), t) == c.removed.end())
-        if (ring.size() > 2) return false;  // the edge r0-rn exists elsewhere
-    const int s = subdomain_[static_cast<std::size_t>(c.removed.front())];
+  // The boundary side of removing an edge (a, b) of the boundary or of an interface: the part of its
+  // ring in subdomain `inner` runs from r0 to rn (`outer` beyond, 0 = outside), and the triangles
+  // (a, b, r0) and (b, a, rn) give way to (a, r0, rn) and (r0, b, rn), which must be new, well
+  // shaped, and close to the patch between the two subdomains.
+  bool plan_boundary_flip(int a, int b, int r0, int rn, int inner, int outer, Change& c) const {
+    // The chord r0-rn is a ring edge when they are neighbours on the ring; otherwise it is new and
+    // must not exist elsewhere.
+    const bool is_ring_edge = std::any_of(c.removed.begin(), c.removed.end(), [&](int t) {
+      return has(tets_[static_cast<std::size_t>(t)], r0) && has(tets_[static_cast<std::size_t>(t)], rn);
+    });
+    if (!is_ring_edge)
+      for (const int t : vertex_tets_[static_cast<std::size_t>(r0)])
+        if (has(tets_[static_cast<std::size_t>(t)], rn)) return false;
+    const int hi = std::max(inner, outer), lo = std::min(inner, outer);
     double old_smallest = kInfinity;
     for (const int r : {r0, rn}) {
       std::array<int, 3> want{a, b, r};
@@ -422,14 +474,18 @@ class Improver {
         std::array<int, 3> tri = faces_[static_cast<std::size_t>(f)];
         std::sort(tri.begin(), tri.end());
         if (tri != want) continue;
-        if (face_sides_[static_cast<std::size_t>(f)] != std::array<int, 2>{s, 0}) return false;
+        if (face_sides_[static_cast<std::size_t>(f)] != std::array<int, 2>{hi, lo}) return false;
         c.removed_faces.push_back(f);
         const auto& corners = faces_[static_cast<std::size_t>(f)];
         old_smallest = std::min(old_smallest, smallest_triangle_angle(point(corners[0]), point(corners[1]), point(corners[2])));
       }
     }
     if (c.removed_faces.size() != 2) return false;
+    // Turned out of `inner`; the faces are kept out of the larger subdomain.
     c.added_faces = {{a, r0, rn}, {r0, b, rn}};
+    if (inner < outer)
+      for (auto& tri : c.added_faces) std::swap(tri[1], tri[2]);
+    c.added_face_sides = {hi, lo};
     const double floor = std::min(old_smallest, options_.min_facet_angle);
     for (const auto& tri : c.added_faces) {
       for (const int f : vertex_faces_[static_cast<std::size_t>(tri[0])]) {  // already on the boundary?
@@ -443,8 +499,8 @@ class Improver {
       const Vec3 centroid = (1.0 / 3) * (p0 + p1 + p2), normal = unit(cross(p1 - p0, p2 - p0));
       const double reach = options_.max_surface_distance;
       const int here = options_.subdomain_at(centroid);
-      if (here == s ? options_.subdomain_at(centroid + reach * normal) != 0
-                    : here != 0 || options_.subdomain_at(centroid - reach * normal) != s)
+      if (here == hi ? options_.subdomain_at(centroid + reach * normal) != lo
+                     : here != lo || options_.subdomain_at(centroid - reach * normal) != hi)
         return false;
     }
     c.touched = {a, b, r0, rn};
@@ -477,13 +533,13 @@ class Improver {
     c.old_min = std::min(quality_[static_cast<std::size_t>(t)], quality_[static_cast<std::size_t>(u)]);
     // (p, r1, r2) turns counter-clockwise seen from b: (p, r1, a, b) and its turns are positive.
     c.added = {{p, r1, a, b}, {r1, r2, a, b}, {r2, p, a, b}};
+    c.added_subdomain.assign(3, subdomain_[static_cast<std::size_t>(t)]);
     c.new_min = kInfinity;
     for (const auto& n : c.added) c.new_min = std::min(c.new_min, quality(n));
     return c;
   }
 
   void apply(const Change& c) {
-    const int s = subdomain_[static_cast<std::size_t>(c.removed.front())];
     for (const int t : c.removed) {
       alive_[static_cast<std::size_t>(t)] = 0;
       for (const int v : tets_[static_cast<std::size_t>(t)]) {
@@ -491,16 +547,17 @@ class Improver {
         list.erase(std::find(list.begin(), list.end(), t));
       }
     }
-    for (const auto& n : c.added) {
+    for (std::size_t k = 0; k < c.added.size(); ++k) {
+      const auto& n = c.added[k];
       const int t = static_cast<int>(tets_.size());
       tets_.push_back(n);
-      subdomain_.push_back(s);
+      subdomain_.push_back(c.added_subdomain[k]);
       alive_.push_back(1);
       quality_.push_back(quality(n));
       for (const int v : n) vertex_tets_[static_cast<std::size_t>(v)].push_back(t);
     }
     for (const int f : c.removed_faces) remove_face(f);
-    for (const auto& tri : c.added_faces) add_face(tri, s, 0);
+    for (const auto& tri : c.added_faces) add_face(tri, c.added_face_sides[0], c.added_face_sides[1]);
     if (!c.added_faces.empty())
       for (const int v : c.touched)
         if (kind_[static_cast<std::size_t>(v)] != Kind::fixed) reclassify(v);

@@ -13,7 +13,9 @@
 //! triangles unless boundary edge flips are allowed: an edge of the boundary whose tets are all of one
 //! subdomain is then removed as an interior one would be, its ring now open; the two boundary
 //! triangles at it become two across the ring's ends, and the region loses the thin tet between them
-//! (a sliver lying on the surface is simply deleted). Vertices inside a subdomain move freely; a vertex
+//! (a sliver lying on the surface is simply deleted). An edge on an interface of two subdomains is
+//! removed the same way with both sides retriangulated: the interface moves by the thin tet between
+//! its old and new triangles, which changes sides. Vertices inside a subdomain move freely; a vertex
 //! on one patch moves along it when `subdomain_at` is given, and is put back onto the patch (where
 //! `subdomain_at` changes from one side's subdomain to the other's) after every move. Every change is
 //! accepted only if it raises the smallest angle of the tets it replaces and every tet stays
@@ -53,7 +55,8 @@ struct SliverRemovalStats {
   double min_before = 0, min_after = 0;     //!< smallest dihedral angle, degrees
   std::size_t below_before = 0, below_after = 0;  //!< tets below the target
   std::size_t edge_removals = 0, face_flips = 0, vertex_moves = 0, surface_vertex_moves = 0;
-  std::size_t boundary_flips = 0;  //!< edge removals on the outer boundary (they change its triangles)
+  std::size_t boundary_flips = 0;   //!< edge removals on the outer boundary (they change its triangles)
+  std::size_t interface_flips = 0;  //!< edge removals on an interface (it moves, the tets' union stays)
   int passes = 0;
 };
 

@@ -2,7 +2,8 @@
 // whose best configuration is computed here independently, vertex smoothing inside and along a
 // surface, and TetGen meshes of a sphere (full of slivers without quality switches) for the
 // invariants: a conforming mesh of positive tets, a closed boundary on the sphere, the same volume
-// up to the surface slivers removed, a smallest angle that never goes down, and determinism.
+// up to the surface slivers removed, a smallest angle that never goes down, and determinism; two
+// nested spheres for the interface between two subdomains.
 
 #include "libcore/tetmesh/sliver_removal.h"
 
@@ -339,6 +340,124 @@ TEST(SliverRemoval, TetgenSphereInvariants) {
   core::remove_slivers(again.points, again.tets, subdomain_again, options);
   EXPECT_EQ(again.tets, m.tets);
   EXPECT_EQ(again.points, m.points);
+}
+
+// An octahedron around the axis a b (z = +-1.5) with the ring r0 (0,-1,0), r1 (1.5,0,0), r2 (0,1,0),
+// r3 (-1.5,0,0): subdomain 1 where x > 0, 2 where x < 0, so the interface is the plane x = 0 through
+// a, b, r0, r2. Four tets around a b (43.31 degrees) or, flipped on each side, around r0 r2 (60.98).
+int halves(const Vec3& p) { return p.x > 0 ? 1 : 2; }  // no outside: no boundary flips
+
+TEST(SliverRemoval, InterfaceFlipRetriangulatesBothSides) {
+  std::vector<Vec3> points = {{0, -1, 0}, {1.5, 0, 0}, {0, 1, 0}, {-1.5, 0, 0}, {0, 0, 1.5}, {0, 0, -1.5}};
+  const int a = 4, b = 5;
+  Tets tets;
+  for (int i = 0; i < 4; ++i) tets.push_back(positive(points, {a, b, i, (i + 1) % 4}));
+  std::vector<int> subdomain{1, 1, 2, 2};
+  const double axis = smallest_angle(points, tets);
+  const Tets flipped = {positive(points, {0, 2, a, 1}), positive(points, {0, 2, b, 1}), positive(points, {0, 2, a, 3}),
+                        positive(points, {0, 2, b, 3})};
+  const double chord = smallest_angle(points, flipped);
+  ASSERT_GT(chord, axis + 10);
+  core::SliverRemovalOptions options;
+  options.target = 70;
+  options.subdomain_at = halves;
+  options.max_surface_distance = 0.5;
+  std::vector<core::BoundaryTriangle> boundary;
+  const core::SliverRemovalStats stats = core::remove_slivers(points, tets, subdomain, options, &boundary);
+  EXPECT_EQ(stats.interface_flips, 1u);
+  ASSERT_EQ(tets.size(), 4u);
+  EXPECT_NEAR(smallest_angle(points, tets), chord, 1e-9);
+  for (std::size_t t = 0; t < tets.size(); ++t) {  // each side keeps its half
+    const Vec3 c = 0.25 * (points[static_cast<std::size_t>(tets[t][0])] + points[static_cast<std::size_t>(tets[t][1])] +
+                           points[static_cast<std::size_t>(tets[t][2])] + points[static_cast<std::size_t>(tets[t][3])]);
+    EXPECT_EQ(subdomain[t], halves(c));
+  }
+  // The interface: the two triangles (a, r0, r2) and (b, r0, r2), out of subdomain 2 (x < 0) towards 1.
+  std::set<std::array<int, 3>> interface;
+  for (const auto& f : boundary) {
+    if (f.outer == 0) continue;
+    EXPECT_EQ(f.inner, 2);
+    EXPECT_EQ(f.outer, 1);
+    const Vec3 p0 = points[static_cast<std::size_t>(f.corners[0])], p1 = points[static_cast<std::size_t>(f.corners[1])],
+               p2 = points[static_cast<std::size_t>(f.corners[2])];
+    EXPECT_GT(cross(p1 - p0, p2 - p0).x, 0);
+    std::array<int, 3> key = f.corners;
+    std::sort(key.begin(), key.end());
+    interface.insert(key);
+  }
+  EXPECT_EQ(interface, (std::set<std::array<int, 3>>{{0, 2, a}, {0, 2, b}}));
+}
+
+int nested_spheres(const Vec3& p) { return norm(p) < 5.0 ? 2 : norm(p) < 10.0 ? 1 : 0; }
+
+TEST(SliverRemoval, NestedSpheresKeepTheirInterface) {
+  // TetGen's two regions: the shell (1) and the inner ball (2), slivers on both sides of the interface.
+  const core::SurfaceMesh both = test::merged(test::icosphere(3, 10.0), test::icosphere(3, 5.0));
+  core::SurfacePlcOptions plc_options;
+  plc_options.with_regions = true;
+  const core::SurfacePlc plc = core::surface_to_plc(both, core::nest_shells(both), plc_options);
+  core::TetgenParams params;
+  params.switches = "pYa2O0";
+  params.with_regions = true;
+  const core::TetgenResult r = core::tetrahedralize(plc.plc, params, "spheres");
+  std::vector<Vec3> points = r.mesh.points;
+  Tets tets = r.mesh.tets;
+  std::vector<int> subdomain;
+  for (std::size_t t = 0; t < tets.size(); ++t) subdomain.push_back(static_cast<int>(r.mesh.region(t)));
+  auto volume_of = [&](int s) {
+    double v = 0;
+    for (std::size_t t = 0; t < tets.size(); ++t)
+      if (subdomain[t] == s) v += volume(points, tets[t]);
+    return v;
+  };
+  const double inner_before = volume_of(2), outer_before = volume_of(1);
+  core::SliverRemovalOptions options;
+  options.target = 20;
+  options.subdomain_at = nested_spheres;
+  options.projection_tolerance = 1e-6;
+  options.max_surface_distance = 1;
+  std::vector<core::BoundaryTriangle> boundary;
+  const core::SliverRemovalStats stats = core::remove_slivers(points, tets, subdomain, options, &boundary);
+  ASSERT_GT(stats.below_before, 20u);
+  EXPECT_LT(stats.below_after, stats.below_before / 4);
+  EXPECT_GE(stats.min_after, stats.min_before);
+  for (const auto& t : tets) ASSERT_GT(volume(points, t), 0);
+  // The reported interface is every face between tets of the two subdomains, out of the ball, and
+  // its vertices stay on the inner sphere; the union (the big ball) loses only the outer slivers.
+  std::map<std::array<int, 3>, std::vector<int>> sides;
+  for (std::size_t t = 0; t < tets.size(); ++t)
+    for (int skip = 0; skip < 4; ++skip) {
+      std::array<int, 3> f;
+      int n = 0;
+      for (int i = 0; i < 4; ++i)
+        if (i != skip) f[static_cast<std::size_t>(n++)] = tets[t][static_cast<std::size_t>(i)];
+      std::sort(f.begin(), f.end());
+      sides[f].push_back(subdomain[t]);
+    }
+  std::size_t interface_faces = 0;
+  for (const auto& [f, s] : sides) interface_faces += s.size() == 2 && s[0] != s[1];
+  std::size_t reported = 0;
+  double ball = 0;
+  for (const auto& f : boundary) {
+    if (f.outer == 0) continue;
+    ++reported;
+    EXPECT_EQ(f.inner, 2);
+    EXPECT_EQ(f.outer, 1);
+    std::array<int, 3> key = f.corners;
+    std::sort(key.begin(), key.end());
+    const auto& s = sides[key];
+    ASSERT_EQ(s.size(), 2u);
+    EXPECT_NE(s[0], s[1]);
+    const Vec3 a = points[static_cast<std::size_t>(f.corners[0])], b = points[static_cast<std::size_t>(f.corners[1])],
+               c = points[static_cast<std::size_t>(f.corners[2])];
+    ball += dot(a, cross(b, c)) / 6;
+    for (const int v : f.corners) EXPECT_NEAR(norm(points[static_cast<std::size_t>(v)]), 5.0, 1e-5);
+  }
+  EXPECT_EQ(reported, interface_faces);
+  EXPECT_NEAR(ball, volume_of(2), 1e-9 * inner_before);  // outward from the ball, and closed
+  EXPECT_LE(volume_of(1) + volume_of(2), (inner_before + outer_before) * (1 + 1e-12));
+  EXPECT_GT(volume_of(1) + volume_of(2), (inner_before + outer_before) * 0.99);
+  EXPECT_NEAR(volume_of(2), inner_before, 0.01 * inner_before);
 }
 
 TEST(SliverRemoval, WithoutBoundaryFlipsTheBoundaryStays) {

@@ -233,6 +233,7 @@ void run(const core::cli::Args& args, core::cli::Report& report) {
                                        {"components_lost", lost_parts},
                                        {"dropped", dropped},
                                        {"thin_voxels", l.thin_voxels},
+                                       {"voxels_covered", l.voxels_covered},
                                        {"tets", l.tets},
                                        {"volume", l.volume},
                                        {"voxel_volume", l.voxel_volume}};

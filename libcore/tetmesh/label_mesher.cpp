@@ -460,17 +460,44 @@ LabelMeshResult mesh_labels(const Volume& volume, const LabelMeshParams& params,
     surface.region2.push_back(outer);
   }
 
-  // Components meshed: some tet of the label has its centroid in one of the component's voxels.
-  std::vector<bool> is_meshed(c.voxels.size(), false);
+  // Components meshed: tets of the label cover the centre of at least one of the component's voxels.
+  // (A tet's centroid in one of its voxels was too lenient: a tet of the main body reaching into a
+  // single voxel touching it diagonally counted it as meshed.)
+  std::vector<std::size_t> covered(c.voxels.size(), 0);
+  std::vector<std::uint8_t> is_covered(c.id.size(), 0);
   for (std::size_t t = 0; t < best.tets.size(); ++t) {
-    Vec3 centroid;
-    for (const int v : best.tets[t]) centroid = centroid + 0.25 * best.points[static_cast<std::size_t>(v)];
-    const int i = static_cast<int>(std::lround(centroid.x / b.spacing[0]));
-    const int j = static_cast<int>(std::lround(centroid.y / b.spacing[1]));
-    const int k = static_cast<int>(std::lround(centroid.z / b.spacing[2]));
-    if (i < 0 || j < 0 || k < 0 || i >= b.size[0] || j >= b.size[1] || k >= b.size[2]) continue;
-    const std::int32_t id = c.id[offset_of(b.size, i, j, k)];
-    if (id >= 0 && c.subdomain[static_cast<std::size_t>(id)] == best.tet_subdomain[t]) is_meshed[static_cast<std::size_t>(id)] = true;
+    const auto& q = best.tets[t];
+    const Vec3 p0 = best.points[static_cast<std::size_t>(q[0])];
+    const Vec3 e1 = best.points[static_cast<std::size_t>(q[1])] - p0, e2 = best.points[static_cast<std::size_t>(q[2])] - p0,
+               e3 = best.points[static_cast<std::size_t>(q[3])] - p0;
+    const double det = dot(e1, cross(e2, e3));
+    if (!(det > 0)) continue;
+    // Barycentric coordinates of x: (x - p0) . (e2 x e3, e3 x e1, e1 x e2) / det.
+    const Vec3 n1 = cross(e2, e3), n2 = cross(e3, e1), n3 = cross(e1, e2);
+    int lo[3], hi[3];
+    for (int a = 0; a < 3; ++a) {
+      double mn = p0[a], mx = p0[a];
+      for (const int v : q) {
+        mn = std::min(mn, best.points[static_cast<std::size_t>(v)][a]);
+        mx = std::max(mx, best.points[static_cast<std::size_t>(v)][a]);
+      }
+      const double h = b.spacing[static_cast<std::size_t>(a)];
+      lo[a] = std::max(0, static_cast<int>(std::ceil(mn / h)));
+      hi[a] = std::min(b.size[static_cast<std::size_t>(a)] - 1, static_cast<int>(std::floor(mx / h)));
+    }
+    const double tolerance = -1e-9 * det;
+    for (int k = lo[2]; k <= hi[2]; ++k)
+      for (int j = lo[1]; j <= hi[1]; ++j)
+        for (int i = lo[0]; i <= hi[0]; ++i) {
+          const std::size_t at = offset_of(b.size, i, j, k);
+          const std::int32_t id = c.id[at];
+          if (id < 0 || is_covered[at] || c.subdomain[static_cast<std::size_t>(id)] != best.tet_subdomain[t]) continue;
+          const Vec3 x = Vec3{i * b.spacing[0], j * b.spacing[1], k * b.spacing[2]} - p0;
+          const double l1 = dot(x, n1), l2 = dot(x, n2), l3 = dot(x, n3);
+          if (l1 < tolerance || l2 < tolerance || l3 < tolerance || l1 + l2 + l3 > det - tolerance) continue;
+          is_covered[at] = 1;
+          ++covered[static_cast<std::size_t>(id)];
+        }
   }
 
   result.labels.resize(s.label_of.size() - 1);
@@ -490,11 +517,13 @@ LabelMeshResult mesh_labels(const Volume& volume, const LabelMeshParams& params,
     comp.position = g.to_world(c.index_sum[k][0] / n + s.first[0], c.index_sum[k][1] / n + s.first[1],
                                c.index_sum[k][2] / n + s.first[2]);
     comp.is_dropped = is_dropped[k];
-    comp.is_meshed = is_meshed[k];
+    comp.is_meshed = covered[k] > 0;
+    comp.voxels_covered = covered[k];
     LabelSummary& l = result.labels[sub - 1];
     ++l.components;
     if (comp.is_dropped) ++l.components_dropped;
     if (comp.is_meshed) ++l.components_meshed;
+    l.voxels_covered += comp.voxels_covered;
     result.components.push_back(comp);
   }
   for (std::size_t t = 0; t < mesh.tets.size(); ++t) {

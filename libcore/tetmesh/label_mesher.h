@@ -59,7 +59,8 @@ struct LabelComponent {
   std::size_t voxels = 0;
   Vec3 position;          //!< centroid of its voxel centres, world mm
   bool is_dropped = false;  //!< below min_component
-  bool is_meshed = false;   //!< some tet of the label has its centroid in one of its voxels
+  bool is_meshed = false;   //!< tets of the label cover the centre of at least one of its voxels
+  std::size_t voxels_covered = 0;  //!< its voxels whose centre lies in a tet of the label
 };
 
 struct LabelSummary {
@@ -67,6 +68,7 @@ struct LabelSummary {
   std::size_t voxels = 0;
   std::size_t components = 0, components_meshed = 0, components_dropped = 0;
   std::size_t thin_voxels = 0;  //!< voxels of parts 1-2 voxels thick
+  std::size_t voxels_covered = 0;  //!< voxels whose centre lies in a tet of the label
   std::size_t tets = 0;
   double volume = 0;        //!< of its tets, mm^3
   double voxel_volume = 0;  //!< voxels times the voxel volume, mm^3

@@ -247,7 +247,7 @@ void run(const core::cli::Args& args, core::cli::Report& report) {
                                     {"below_before", r.below_before},    {"below_after", r.below_after},
                                     {"edge_removals", r.edge_removals},  {"face_flips", r.face_flips},
                                     {"vertex_moves", r.vertex_moves},    {"surface_vertex_moves", r.surface_vertex_moves},
-                                    {"boundary_flips", r.boundary_flips}, {"interface_flips", r.interface_flips}, {"passes", r.passes}};
+                                    {"boundary_flips", r.boundary_flips}, {"interface_flips", r.interface_flips}, {"vertex_insertions", r.vertex_insertions}, {"passes", r.passes}};
     nlohmann::json entry = {{"seed", t.seed}, {"min_dihedral", t.min_dihedral}, {"tets", t.tets}, {"seconds", t.seconds},
                             {"phases", p}, {"sliver_removal", removal}};
     if (!t.error.empty()) {

@@ -83,6 +83,9 @@ class Improver {
           if (!alive_[static_cast<std::size_t>(t)] || quality_[static_cast<std::size_t>(t)] >= options_.target) break;
           if (smooth_vertex(v, stats)) is_changed = true;
         }
+        if (alive_[static_cast<std::size_t>(t)] && quality_[static_cast<std::size_t>(t)] < options_.target &&
+            insert_vertex(t, stats))
+          is_changed = true;
       }
       if (!is_changed) break;
     }
@@ -561,6 +564,100 @@ class Improver {
     if (!c.added_faces.empty())
       for (const int v : c.touched)
         if (kind_[static_cast<std::size_t>(v)] != Kind::fixed) reclassify(v);
+  }
+
+  // --- vertex insertion ---
+
+  // Where all four corners are held (on patches or where patches meet), a new vertex inside the
+  // subdomain may still lift t: in the middle of one of its interior edges, or of its face towards
+  // a neighbour of the same subdomain, then smoothed. Kept only if the tets around it then have a
+  // larger smallest angle than those they replace, otherwise undone.
+  bool insert_vertex(int t, SliverRemovalStats& stats) {
+    const std::array<int, 4> q = tets_[static_cast<std::size_t>(t)];
+    const int s = subdomain_[static_cast<std::size_t>(t)];
+    auto same_subdomain = [&](const std::vector<int>& tets) {
+      return std::all_of(tets.begin(), tets.end(), [&](int u) { return subdomain_[static_cast<std::size_t>(u)] == s; });
+    };
+    for (const auto& e : kEdge) {
+      const int a = q[static_cast<std::size_t>(e[0])], b = q[static_cast<std::size_t>(e[1])];
+      bool on_patch = false;  // an edge of a boundary or interface triangle
+      for (const int f : vertex_faces_[static_cast<std::size_t>(a)]) on_patch = on_patch || has3(faces_[static_cast<std::size_t>(f)], b);
+      if (on_patch) continue;
+      std::vector<int> around;
+      for (const int u : vertex_tets_[static_cast<std::size_t>(a)])
+        if (has(tets_[static_cast<std::size_t>(u)], b)) around.push_back(u);
+      if (same_subdomain(around) && try_insertion(0.5 * (point(a) + point(b)), around, {a, b}, s)) {
+        ++stats.vertex_insertions;
+        return true;
+      }
+    }
+    for (int f = 0; f < 4; ++f) {
+      const int p0 = q[static_cast<std::size_t>(kFace[f][0])], p1 = q[static_cast<std::size_t>(kFace[f][1])],
+                p2 = q[static_cast<std::size_t>(kFace[f][2])];
+      std::vector<int> around{t};
+      for (const int u : vertex_tets_[static_cast<std::size_t>(p0)])
+        if (u != t && has(tets_[static_cast<std::size_t>(u)], p1) && has(tets_[static_cast<std::size_t>(u)], p2)) around.push_back(u);
+      if (around.size() == 2 && same_subdomain(around) &&
+          try_insertion((1.0 / 3) * (point(p0) + point(p1) + point(p2)), around, {p0, p1, p2}, s)) {
+        ++stats.vertex_insertions;
+        return true;
+      }
+    }
+    return false;
+  }
+
+  static bool has3(const std::array<int, 3>& t, int v) { return t[0] == v || t[1] == v || t[2] == v; }
+
+  // A new vertex at `position` on the simplex spanned by `replaced`, which every tet of `around`
+  // contains: each of those tets gives way to its copies with one of `replaced` swapped for the new
+  // vertex (orientation kept: the vertex lies on the simplex). Then smoothing.
+  bool try_insertion(const Vec3& position, const std::vector<int>& around, const std::vector<int>& replaced, int s) {
+    double old_min = kInfinity;
+    for (const int u : around) old_min = std::min(old_min, quality_[static_cast<std::size_t>(u)]);
+    const int m = static_cast<int>(points_.size());
+    points_.push_back(position);
+    vertex_tets_.emplace_back();
+    kind_.push_back(Kind::free);
+    patch_.push_back({-1, -1});
+    vertex_faces_.emplace_back();
+    facet_floor_.push_back(0);
+    Change c;
+    c.removed = around;
+    for (const int u : around)
+      for (const int w : replaced) {
+        std::array<int, 4> part = tets_[static_cast<std::size_t>(u)];
+        std::replace(part.begin(), part.end(), w, m);
+        c.added.push_back(part);
+        c.added_subdomain.push_back(s);
+      }
+    const std::size_t first_new = tets_.size();
+    apply(c);
+    SliverRemovalStats scratch;
+    smooth_vertex(m, scratch);
+    double new_min = kInfinity;
+    for (const int u : vertex_tets_[static_cast<std::size_t>(m)]) new_min = std::min(new_min, quality_[static_cast<std::size_t>(u)]);
+    if (new_min > old_min + kMinGain) return true;
+    // Undone: the new tets and the vertex were the last ones added.
+    for (std::size_t n = first_new; n < tets_.size(); ++n)
+      for (const int v : tets_[n]) {
+        auto& list = vertex_tets_[static_cast<std::size_t>(v)];
+        list.erase(std::find(list.begin(), list.end(), static_cast<int>(n)));
+      }
+    tets_.resize(first_new);
+    subdomain_.resize(first_new);
+    alive_.resize(first_new);
+    quality_.resize(first_new);
+    for (const int u : around) {
+      alive_[static_cast<std::size_t>(u)] = 1;
+      for (const int v : tets_[static_cast<std::size_t>(u)]) vertex_tets_[static_cast<std::size_t>(v)].push_back(u);
+    }
+    points_.pop_back();
+    vertex_tets_.pop_back();
+    kind_.pop_back();
+    patch_.pop_back();
+    vertex_faces_.pop_back();
+    facet_floor_.pop_back();
+    return false;
   }
 
   // --- vertex smoothing ---

@@ -1,7 +1,9 @@
 #pragma once
 //! \file Raises the smallest dihedral angle of a tetrahedral mesh by local changes, after the mesher:
 //! edge removal (Shewchuk's optimal retriangulation of the ring around an edge, which includes the
-//! 3-2 flip), 2-3 flips, and vertex smoothing (hill climbing on the worst tet around the vertex).
+//! 3-2 flip), 2-3 flips, vertex smoothing (hill climbing on the worst tet around the vertex), and
+//! as a last resort a new vertex in the middle of an interior edge or face, smoothed (kept if it
+//! helps).
 //!
 //! Why our own and not CGAL's sliver perturbation: CGAL keeps the mesh a restricted Delaunay
 //! triangulation and re-checks the surface after every move, which took 10-40 s on a 25k-tet frog
@@ -57,6 +59,7 @@ struct SliverRemovalStats {
   std::size_t edge_removals = 0, face_flips = 0, vertex_moves = 0, surface_vertex_moves = 0;
   std::size_t boundary_flips = 0;   //!< edge removals on the outer boundary (they change its triangles)
   std::size_t interface_flips = 0;  //!< edge removals on an interface (it moves, the tets' union stays)
+  std::size_t vertex_insertions = 0;  //!< new vertices in the middle of interior edges or faces, smoothed
   int passes = 0;
 };
 

@@ -94,6 +94,14 @@ std::set<std::array<int, 3>> boundary_faces(const Tets& tets) {
   return out;
 }
 
+// Every point is a corner of some tet (an insertion that did not help leaves no point behind).
+void expect_every_point_used(const std::vector<Vec3>& points, const Tets& tets) {
+  std::vector<bool> used(points.size(), false);
+  for (const auto& t : tets)
+    for (const int v : t) used[static_cast<std::size_t>(v)] = true;
+  EXPECT_EQ(std::count(used.begin(), used.end(), false), 0);
+}
+
 TEST(MinDihedralAngle, ExactValues) {
   const double regular = std::acos(1.0 / 3) * 180 / kPi;  // 70.528779...
   const Vec3 r[4] = {{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}};
@@ -309,6 +317,8 @@ TEST(SliverRemoval, TetgenSphereInvariants) {
   EXPECT_GT(stats.edge_removals, 0u);
   for (const auto& t : m.tets) ASSERT_GT(volume(m.points, t), 0);
   EXPECT_EQ(subdomain, std::vector<int>(m.tets.size(), 1));
+  EXPECT_EQ(m.points.size(), points_before.size() + stats.vertex_insertions);
+  expect_every_point_used(m.points, m.tets);
   // The boundary it reports is the mesh's: the faces used once, outward, each edge in two.
   const std::set<std::array<int, 3>> faces = boundary_faces(m.tets);
   ASSERT_EQ(boundary.size(), faces.size());
@@ -458,6 +468,26 @@ TEST(SliverRemoval, NestedSpheresKeepTheirInterface) {
   EXPECT_LE(volume_of(1) + volume_of(2), (inner_before + outer_before) * (1 + 1e-12));
   EXPECT_GT(volume_of(1) + volume_of(2), (inner_before + outer_before) * 0.99);
   EXPECT_NEAR(volume_of(2), inner_before, 0.01 * inner_before);
+}
+
+TEST(SliverRemoval, InsertedVerticesAreInteriorAndKeepTheMeshValid) {
+  // A target no local change reaches on a fixed boundary: insertions are tried, kept or undone.
+  SphereMesh m = tetgen_sphere(2, "pYa1O0");
+  const std::size_t points_before = m.points.size();
+  const std::set<std::array<int, 3>> boundary_before = boundary_faces(m.tets);
+  const double volume_before = total_volume(m.points, m.tets);
+  std::vector<int> subdomain(m.tets.size(), 1);
+  core::SliverRemovalOptions options;
+  options.target = 40;
+  const core::SliverRemovalStats stats = core::remove_slivers(m.points, m.tets, subdomain, options);
+  EXPECT_GT(stats.vertex_insertions, 0u);
+  EXPECT_EQ(m.points.size(), points_before + stats.vertex_insertions);
+  expect_every_point_used(m.points, m.tets);
+  EXPECT_EQ(boundary_faces(m.tets), boundary_before);
+  for (const auto& t : m.tets) ASSERT_GT(volume(m.points, t), 0);
+  EXPECT_NEAR(total_volume(m.points, m.tets), volume_before, 1e-9 * volume_before);
+  EXPECT_GE(stats.min_after, stats.min_before);
+  EXPECT_NEAR(stats.min_after, smallest_angle(m.points, m.tets), 1e-6);
 }
 
 TEST(SliverRemoval, WithoutBoundaryFlipsTheBoundaryStays) {

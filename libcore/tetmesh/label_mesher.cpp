@@ -397,6 +397,10 @@ LabelMeshResult mesh_labels(const Volume& volume, const LabelMeshParams& params,
       // Twice the facet distance: Mesh_3 bounds it at the surface Delaunay balls' centres, we along
       // a new triangle's normal from its centroid, which overestimates on tilted triangles.
       removal.max_surface_distance = 2 * params.facet_distance;
+      // The labelled domain has no creases of its own (its bends come from voxels, and Mesh_3 5.5
+      // protects no features): every vertex on one patch may slide on it. Creases left fixed kept
+      // slivers on 1-2 voxel specks of the whole frog.
+      removal.crease_angle = 180;
       std::vector<BoundaryTriangle> boundary;
       mesh_try.sliver_removal = remove_slivers(m.points, m.tets, m.tet_subdomain, removal, &boundary);
       m.facets.clear();

@@ -231,15 +231,14 @@ class Improver {
         options_.subdomain_at && is_single_fan(v) && is_smooth(v) ? Kind::sliding : Kind::fixed;
   }
 
-  // No crease or corner at the vertex: no two of its triangles' normals are more than 84 degrees
-  // apart (moving along a crease would round it off). Labelled-image surfaces bend sharply at thin
-  // parts without being creases; a stricter bound (60 degrees) left a third of the frog kidney's
-  // tries below 20 degrees, this one none of six, and a box's 90-degree edges stay.
+  // No crease or corner at the vertex: no two of its triangles' normals are more than the crease
+  // angle apart (moving along a crease would round it off).
   bool is_smooth(int v) const {
+    const double bound = std::cos(options_.crease_angle / kDegrees);
     const auto& faces = vertex_faces_[static_cast<std::size_t>(v)];
     for (std::size_t i = 0; i < faces.size(); ++i)
       for (std::size_t j = i + 1; j < faces.size(); ++j)
-        if (dot(face_normal_[static_cast<std::size_t>(faces[i])], face_normal_[static_cast<std::size_t>(faces[j])]) < 0.1)
+        if (dot(face_normal_[static_cast<std::size_t>(faces[i])], face_normal_[static_cast<std::size_t>(faces[j])]) < bound)
           return false;
     return true;
   }

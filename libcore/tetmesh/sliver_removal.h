@@ -41,6 +41,10 @@ struct SliverRemovalOptions {
   //! A surface vertex's move is refused if one of its boundary triangles gets an angle below this,
   //! or below its own smallest angle before the move if that was already smaller (degrees).
   double min_facet_angle = 25;
+  //! A vertex two of whose boundary triangles' normals differ by more than this (degrees) sits on a
+  //! crease or corner and stays; 180 = no crease. The default keeps a box's 90-degree edges; 60 left
+  //! a third of the frog kidney's tries below 20 degrees (its thin parts bend sharply), 84 none of six.
+  double crease_angle = 84;
   //! Boundary edge flips (below) are allowed when > 0: the new boundary triangles' centroids must lie
   //! within this distance (mm) of the patch along their normal, and their angles obey min_facet_angle.
   double max_surface_distance = 0;

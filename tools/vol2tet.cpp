@@ -281,6 +281,7 @@ void run(const core::cli::Args& args, core::cli::Report& report) {
   report.add("seed", best.seed);
   report.add("try_results", tries);
   report.add("seeds", result.seeds);
+  report.add("cavities", result.cavities);
   report.add("initial_points", result.initial_points);
   report.add("labels", labels);
   report.add("components_lost", lost);

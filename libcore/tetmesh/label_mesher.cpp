@@ -155,6 +155,44 @@ Components find_components(const LabelBlock& b) {
   return c;
 }
 
+// Cavities: 6-connected parts of the background that do not reach the block's margin (the margin is
+// all background, so the outside is the part holding voxel 0). Their surfaces get seeds as the
+// components' do: otherwise no ray finds them and Mesh_3 may fill them (a 43 mm^3 hole of the demo
+// phantom's liver, whose marching-cubes surface has it as a second shell).
+Components find_cavities(const LabelBlock& b) {
+  Components c;
+  c.id.assign(b.subdomain.size(), -1);
+  std::vector<std::size_t> stack;
+  const std::size_t sy = static_cast<std::size_t>(b.size[0]), sz = sy * static_cast<std::size_t>(b.size[1]);
+  const std::size_t nx = sy, ny = static_cast<std::size_t>(b.size[1]), nz = static_cast<std::size_t>(b.size[2]);
+  for (std::size_t start = 0; start < b.subdomain.size(); ++start) {
+    if (b.subdomain[start] != 0 || c.id[start] >= 0) continue;
+    const auto component = static_cast<std::int32_t>(c.voxels.size());
+    c.subdomain.push_back(0);
+    c.voxels.push_back(0);
+    c.id[start] = component;
+    stack.assign(1, start);
+    while (!stack.empty()) {
+      const std::size_t n = stack.back();
+      stack.pop_back();
+      ++c.voxels.back();
+      const std::size_t i = n % sy, j = (n / sy) % ny, k = n / sz;
+      auto visit = [&](std::size_t m) {
+        if (b.subdomain[m] == 0 && c.id[m] < 0) c.id[m] = component, stack.push_back(m);
+      };
+      if (i > 0) visit(n - 1);
+      if (i + 1 < nx) visit(n + 1);
+      if (j > 0) visit(n - sy);
+      if (j + 1 < ny) visit(n + sy);
+      if (k > 0) visit(n - sz);
+      if (k + 1 < nz) visit(n + sz);
+    }
+  }
+  c.deepest.assign(c.voxels.size(), 0);
+  c.depth.assign(c.voxels.size(), -1);
+  return c;
+}
+
 // Voxels with a 6-neighbour of another subdomain (background included).
 std::vector<std::uint8_t> boundary_voxels(const LabelBlock& b) {
   std::vector<std::uint8_t> is_boundary(b.subdomain.size(), 0);
@@ -317,6 +355,23 @@ LabelMeshResult mesh_labels(const Volume& volume, const LabelMeshParams& params,
   for (std::size_t k = 0; k < c.voxels.size(); ++k)
     if (!is_dropped[k])
       seeds.push_back({local_of(c.deepest[k]), (std::sqrt(static_cast<double>(c.depth[k])) + 2) * max_spacing});
+  {
+    // Every cavity (component 0 is the outside), from its voxel farthest from the labels.
+    Components cavities = find_cavities(b);
+    if (cavities.voxels.size() > 1) {
+      std::vector<std::uint8_t> is_label(b.subdomain.size(), 0);
+      for (std::size_t n = 0; n < b.subdomain.size(); ++n) is_label[n] = b.subdomain[n] != 0;
+      const std::vector<std::int32_t> to_label = squared_distances(is_label, b.size, params.threads);
+      for (std::size_t n = 0; n < b.subdomain.size(); ++n) {
+        const std::int32_t id = cavities.id[n];
+        if (id > 0 && to_label[n] > cavities.depth[static_cast<std::size_t>(id)])
+          cavities.depth[static_cast<std::size_t>(id)] = to_label[n], cavities.deepest[static_cast<std::size_t>(id)] = n;
+      }
+      for (std::size_t k = 1; k < cavities.voxels.size(); ++k)
+        seeds.push_back({local_of(cavities.deepest[k]), (std::sqrt(static_cast<double>(cavities.depth[k])) + 2) * max_spacing});
+      result.cavities = cavities.voxels.size() - 1;
+    }
+  }
   const std::size_t component_seeds = seeds.size();
   if (thin_voxels > 0) {
     std::set<std::array<int, 3>> cells;

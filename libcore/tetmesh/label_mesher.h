@@ -100,7 +100,8 @@ struct LabelMeshResult {
   std::vector<LabelComponent> components;  //!< every component, in label then voxel order
   std::vector<MeshTry> tries;
   std::size_t best_try = 0;
-  std::size_t seeds = 0;           //!< seed points (components and thin parts)
+  std::size_t seeds = 0;           //!< seed points (components, cavities and thin parts)
+  std::size_t cavities = 0;        //!< background parts enclosed by the labels (6-connected), each seeded
   std::size_t initial_points = 0;  //!< surface points of the best try before refinement
   double surface_error = 0;        //!< mm, as used
   double thin_size = 0;            //!< mm, as used (0 when nothing is thin or thin sizing is off)

@@ -9,6 +9,7 @@ usage: volumes.py KIND OUT.mha
   blobs    label 3: two separate balls (radius 4 and 3); label 6: one voxel
   sheet    label 4: a slab two voxels thick (k = 10, 11) of 30 x 30 voxels, and label 5 a ball beside it
   mask     image 0/255: a ball of radius 6 (a volseg mask)
+  hollow   label 1 between radius 3 and 9 (a ball with a cavity); prints the analytic volume
 Only the standard library is used.
 """
 import math
@@ -26,6 +27,10 @@ def main():
         size = (25, 24, 23)
         write_mha(out, size, grid(size, lambda i, j, k: int(math.dist((i, j, k), c) <= 8)), "MET_SHORT")
         print(4 / 3 * math.pi * 8 ** 3)
+    elif kind == "hollow":
+        size = (25, 24, 23)
+        write_mha(out, size, grid(size, lambda i, j, k: int(3 < math.dist((i, j, k), c) <= 9)), "MET_SHORT")
+        print(4 / 3 * math.pi * (9 ** 3 - 3 ** 3))
     elif kind == "torus":
         size = (30, 30, 20)
         cc = (14.7, 14.4, 9.6)

@@ -1,6 +1,7 @@
 // Local sliver removal: the tets below a target angle, worst first, are replaced by the best of the
-// edge removals and 2-3 flips around them, or their vertices are moved (Klingner and Shewchuk,
-// "Aggressive tetrahedral mesh improvement", 2007, without vertex insertion).
+// edge removals and 2-3 flips around them, or their vertices are moved, or a vertex is inserted
+// (after Klingner and Shewchuk, "Aggressive tetrahedral mesh improvement", 2007, kept to what a
+// mesh bound to a labelled surface allows).
 
 #include "libcore/tetmesh/sliver_removal.h"
 
@@ -8,7 +9,6 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
-#include <numeric>
 
 namespace core {
 
@@ -270,7 +270,8 @@ class Improver {
   bool improve_topology(int t, SliverRemovalStats& stats) {
     Change best;
     bool best_is_edge = false;
-    // Interior changes are preferred to boundary flips at equal gain (a deletion's gain is infinite).
+    // Of the removals of t's six edges and the flips of its four faces, the one whose new tets are
+    // best (a deletion leaves none: its smallest angle counts as infinite); first found on ties.
     const std::array<int, 4> q = tets_[static_cast<std::size_t>(t)];
     for (const auto& e : kEdge) {
       Change c = plan_edge_removal(q[static_cast<std::size_t>(e[0])], q[static_cast<std::size_t>(e[1])], t);

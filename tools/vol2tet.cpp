@@ -38,7 +38,7 @@ core::cli::Spec spec() {
       .option("facet-distance", 0.4, "upper bound on the distance of surface triangles to the label boundary, mm")
       .option("cell-radius-edge", 1.414, "upper bound on tet circumradius / shortest edge", core::cli::at_least(1))
       .list("cell-size", "upper bound on tet circumradii, mm (default 3); L=S sets it for label L, repeatable")
-      .option("min-dihedral", 20.0, "wanted minimum dihedral angle, degrees: exudation and sliver removal aim at it",
+      .option("min-dihedral", 20.0, "wanted minimum dihedral angle, degrees: the sliver removal (and --exude) aim at it",
               core::cli::in_range(0, 60))
       .option("tries", 8, "runs with seeds --seed, --seed+1, ... until --min-dihedral is met; the best is kept",
               core::cli::at_least(1))
@@ -49,7 +49,7 @@ core::cli::Spec spec() {
       .flag("no-sliver-removal", "no edge removal, flips and vertex smoothing at the end (CGAL's phases only)")
       .flag("exude", "CGAL's sliver exudation at --min-dihedral before the sliver removal (can run for very long: over "
                      "20 min on the frog's lung)")
-      .option("lloyd", 0, "Lloyd smoothing iterations before exudation (0 = none; 20 raises the mean alpha by about "
+      .option("lloyd", 0, "CGAL's Lloyd smoothing iterations before the sliver removal (0 = none; 20 raise the mean alpha by about "
                           "0.04 at 2-4 times the time)", core::cli::at_least(0))
       .option("time-limit", 0.0, "seconds per optimisation phase of a try (0 = none); a limit makes the result depend "
                                  "on the machine's speed", core::cli::at_least(0))

@@ -111,7 +111,11 @@ Selection select_labels(const Volume& volume, const std::vector<std::int32_t>& l
   return s;
 }
 
-// 6-connected components of equal subdomain; component id per voxel (-1 = background).
+// 6-connected parts of equal subdomain: of the labels (the background's voxels get id -1), or of
+// the background alone (the labels' get -1). Cavities are the background's parts other than the
+// one holding voxel 0: the margin is all background, so that part is the outside. Their surfaces
+// get seeds as the components' do: otherwise no ray finds them and Mesh_3 may fill them (a 43 mm^3
+// hole of the demo phantom's liver, whose marching-cubes surface has it as a second shell).
 struct Components {
   std::vector<std::int32_t> id;
   std::vector<int> subdomain;
@@ -121,13 +125,15 @@ struct Components {
   std::vector<std::int32_t> depth;   // its squared distance
 };
 
-Components find_components(const LabelBlock& b) {
+Components find_components(const LabelBlock& b, bool of_background = false) {
   Components c;
   c.id.assign(b.subdomain.size(), -1);
   std::vector<std::size_t> stack;
-  const std::size_t sx = 1, sy = static_cast<std::size_t>(b.size[0]), sz = sy * static_cast<std::size_t>(b.size[1]);
+  const std::size_t nx = static_cast<std::size_t>(b.size[0]), ny = static_cast<std::size_t>(b.size[1]),
+                    nz = static_cast<std::size_t>(b.size[2]);
+  const std::size_t sy = nx, sz = nx * ny;
   for (std::size_t start = 0; start < b.subdomain.size(); ++start) {
-    if (b.subdomain[start] == 0 || c.id[start] >= 0) continue;
+    if ((b.subdomain[start] == 0) != of_background || c.id[start] >= 0) continue;
     const auto component = static_cast<std::int32_t>(c.voxels.size());
     const std::uint8_t value = b.subdomain[start];
     c.subdomain.push_back(value);
@@ -139,46 +145,12 @@ Components find_components(const LabelBlock& b) {
       const std::size_t n = stack.back();
       stack.pop_back();
       ++c.voxels.back();
-      const std::size_t i = n % sy, j = (n / sy) % static_cast<std::size_t>(b.size[1]), k = n / sz;
+      const std::size_t i = n % sy, j = (n / sy) % ny, k = n / sz;
       auto& sum = c.index_sum.back();
       sum[0] += static_cast<double>(i), sum[1] += static_cast<double>(j), sum[2] += static_cast<double>(k);
-      // The margin keeps every labelled voxel off the block's faces, so neighbours exist.
-      for (const std::size_t m : {n - sx, n + sx, n - sy, n + sy, n - sz, n + sz})
-        if (b.subdomain[m] == value && c.id[m] < 0) {
-          c.id[m] = component;
-          stack.push_back(m);
-        }
-    }
-  }
-  c.deepest.assign(c.voxels.size(), 0);
-  c.depth.assign(c.voxels.size(), -1);
-  return c;
-}
-
-// Cavities: 6-connected parts of the background that do not reach the block's margin (the margin is
-// all background, so the outside is the part holding voxel 0). Their surfaces get seeds as the
-// components' do: otherwise no ray finds them and Mesh_3 may fill them (a 43 mm^3 hole of the demo
-// phantom's liver, whose marching-cubes surface has it as a second shell).
-Components find_cavities(const LabelBlock& b) {
-  Components c;
-  c.id.assign(b.subdomain.size(), -1);
-  std::vector<std::size_t> stack;
-  const std::size_t sy = static_cast<std::size_t>(b.size[0]), sz = sy * static_cast<std::size_t>(b.size[1]);
-  const std::size_t nx = sy, ny = static_cast<std::size_t>(b.size[1]), nz = static_cast<std::size_t>(b.size[2]);
-  for (std::size_t start = 0; start < b.subdomain.size(); ++start) {
-    if (b.subdomain[start] != 0 || c.id[start] >= 0) continue;
-    const auto component = static_cast<std::int32_t>(c.voxels.size());
-    c.subdomain.push_back(0);
-    c.voxels.push_back(0);
-    c.id[start] = component;
-    stack.assign(1, start);
-    while (!stack.empty()) {
-      const std::size_t n = stack.back();
-      stack.pop_back();
-      ++c.voxels.back();
-      const std::size_t i = n % sy, j = (n / sy) % ny, k = n / sz;
+      // Labelled voxels are off the block's faces (the margin), the background reaches them.
       auto visit = [&](std::size_t m) {
-        if (b.subdomain[m] == 0 && c.id[m] < 0) c.id[m] = component, stack.push_back(m);
+        if (b.subdomain[m] == value && c.id[m] < 0) c.id[m] = component, stack.push_back(m);
       };
       if (i > 0) visit(n - 1);
       if (i + 1 < nx) visit(n + 1);
@@ -357,7 +329,7 @@ LabelMeshResult mesh_labels(const Volume& volume, const LabelMeshParams& params,
       seeds.push_back({local_of(c.deepest[k]), (std::sqrt(static_cast<double>(c.depth[k])) + 2) * max_spacing});
   {
     // Every cavity (component 0 is the outside), from its voxel farthest from the labels.
-    Components cavities = find_cavities(b);
+    Components cavities = find_components(b, /*of_background=*/true);
     if (cavities.voxels.size() > 1) {
       std::vector<std::uint8_t> is_label(b.subdomain.size(), 0);
       for (std::size_t n = 0; n < b.subdomain.size(); ++n) is_label[n] = b.subdomain[n] != 0;

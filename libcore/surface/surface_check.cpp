@@ -9,6 +9,7 @@
 #include <tuple>
 
 #include "libcore/errors.h"
+#include "libcore/geometry/triangle_angle.h"
 #include "libcore/surface/self_intersections.h"
 #include "libcore/surface/shell_nesting.h"
 #include "libcore/surface/topology.h"
@@ -16,7 +17,6 @@
 namespace core {
 namespace {
 
-constexpr double degrees = 180.0 / 3.14159265358979323846;
 
 // The listed defects of one kind: the first `limit` only, the count is kept separately.
 class DefectList {
@@ -39,17 +39,11 @@ Vec3 centroid(const SurfaceMesh& mesh, int f) {
                         mesh.points[static_cast<std::size_t>(t[2])]);
 }
 
-// The smallest interior angle of a face, degrees; atan2 keeps precision near 0 where acos does not.
+// The smallest interior angle of a face, degrees.
 double min_angle(const SurfaceMesh& mesh, int f) {
   const auto& t = mesh.triangles[static_cast<std::size_t>(f)];
-  double smallest = 180.0;
-  for (std::size_t i = 0; i < 3; ++i) {
-    const Vec3& p = mesh.points[static_cast<std::size_t>(t[i])];
-    const Vec3 u = mesh.points[static_cast<std::size_t>(t[(i + 1) % 3])] - p;
-    const Vec3 v = mesh.points[static_cast<std::size_t>(t[(i + 2) % 3])] - p;
-    smallest = std::min(smallest, std::atan2(norm(cross(u, v)), dot(u, v)) * degrees);
-  }
-  return smallest;
+  return smallest_triangle_angle(mesh.points[static_cast<std::size_t>(t[0])], mesh.points[static_cast<std::size_t>(t[1])],
+                                 mesh.points[static_cast<std::size_t>(t[2])]);
 }
 
 // Per vertex, the lowest index at exactly the same coordinates (itself when unique).

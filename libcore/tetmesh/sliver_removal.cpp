@@ -10,6 +10,8 @@
 #include <cstdint>
 #include <limits>
 
+#include "libcore/geometry/triangle_angle.h"
+
 namespace core {
 
 namespace {
@@ -24,18 +26,6 @@ constexpr int kMaxRing = 10;
 // Faces of a positive tet (a, b, c, d) by opposite vertex, turning so that their normal leaves the tet.
 constexpr int kFace[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
 constexpr int kEdge[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
-
-double smallest_triangle_angle(const Vec3& a, const Vec3& b, const Vec3& c) {
-  const Vec3 e[3] = {b - a, c - b, a - c};
-  double smallest = kInfinity;
-  for (int i = 0; i < 3; ++i) {
-    const Vec3 u = e[i], w = -1.0 * e[(i + 2) % 3];  // the two edges leaving corner i
-    const double denominator = norm(u) * norm(w);
-    if (!(denominator > 0)) return 0;
-    smallest = std::min(smallest, std::acos(std::clamp(dot(u, w) / denominator, -1.0, 1.0)) * kDegrees);
-  }
-  return smallest;
-}
 
 Vec3 unit(const Vec3& v) {
   const double n = norm(v);
@@ -445,7 +435,6 @@ class Improver {
     arc2.push_back(ring.front());
     if (!plan_boundary_flip(a, b, arc1.front(), arc1.back(), first, second, c)) return {};
     c.new_min = std::min(triangulate_ring(a, b, arc1, first, c), triangulate_ring(a, b, arc2, second, c));
-    if (!(c.new_min > c.old_min + kMinGain)) return c;
     return c;
   }
 
@@ -670,11 +659,7 @@ class Improver {
       smallest = std::min(smallest, quality(tets_[static_cast<std::size_t>(t)], v, x));
     if (smallest <= 0 || kind_[static_cast<std::size_t>(v)] != Kind::sliding) return smallest;
     for (const int f : vertex_faces_[static_cast<std::size_t>(v)]) {
-      Vec3 p[3];
-      for (int i = 0; i < 3; ++i) {
-        const int w = faces_[static_cast<std::size_t>(f)][static_cast<std::size_t>(i)];
-        p[i] = w == v ? x : points_[static_cast<std::size_t>(w)];
-      }
+      const std::array<Vec3, 3> p = face_corners(f, v, x);
       if (smallest_triangle_angle(p[0], p[1], p[2]) < facet_floor_[static_cast<std::size_t>(v)]) return -1;
       // Far turns of the surface would show in the boundary's normals: 45 degrees at most.
       if (dot(unit(cross(p[1] - p[0], p[2] - p[0])), face_normal_[static_cast<std::size_t>(f)]) < std::sqrt(0.5)) return -1;
@@ -685,14 +670,20 @@ class Improver {
   Vec3 vertex_normal(int v, const Vec3& x) const {
     Vec3 sum;
     for (const int f : vertex_faces_[static_cast<std::size_t>(v)]) {
-      Vec3 p[3];
-      for (int i = 0; i < 3; ++i) {
-        const int w = faces_[static_cast<std::size_t>(f)][static_cast<std::size_t>(i)];
-        p[i] = w == v ? x : points_[static_cast<std::size_t>(w)];
-      }
+      const std::array<Vec3, 3> p = face_corners(f, v, x);
       sum = sum + cross(p[1] - p[0], p[2] - p[0]);
     }
     return unit(sum);
+  }
+
+  // The corners of boundary triangle f with vertex v at x.
+  std::array<Vec3, 3> face_corners(int f, int v, const Vec3& x) const {
+    std::array<Vec3, 3> p;
+    for (std::size_t i = 0; i < 3; ++i) {
+      const int w = faces_[static_cast<std::size_t>(f)][i];
+      p[i] = w == v ? x : point(w);
+    }
+    return p;
   }
 
   // Back onto the patch: bisection along the normal between the two subdomains it separates.

@@ -11,11 +11,19 @@
 
 namespace core {
 
+//! A named array of values per point (a VTK file's point data, e.g. an FE displacement).
+struct PointField {
+  std::string name;
+  int components = 1;          //!< 1 for a scalar, 3 for a vector, ...
+  std::vector<double> values;  //!< n_points x components, row-major
+};
+
 struct TetMesh {
   std::vector<Vec3> points;
   int n_point_attributes = 0;
   std::vector<double> point_attributes;  //!< n_points x n_point_attributes, row-major
   std::vector<int> point_marker;         //!< per-point boundary marker, empty when absent
+  std::vector<PointField> point_fields;  //!< named point data (VTK inputs), empty when absent
 
   //! 0-based point indices; positive volume when p3 sees (p0, p1, p2) counter-clockwise (VTK_TETRA).
   std::vector<std::array<int, 4>> tets;

@@ -44,20 +44,22 @@ struct VtkCells {
   Locator locate_index;             //!< where connectivity[i] is
 };
 
-//! A cell data array, values tuple by tuple.
+//! A cell or point data array, values tuple by tuple.
 struct VtkArray {
   std::string name;
   int components = 1;
   bool is_integer = false;
-  std::vector<double> values;             //!< n_cells x components
+  std::vector<double> values;             //!< n_cells (or n_points) x components
   std::function<core::Location()> where;  //!< the array in the file; called only for an error
 };
 
-//! \brief Keeps the tetrahedra of `cells`, picks the region array and fills `fields`.
+//! \brief Keeps the tetrahedra of `cells`, picks the region array, fills `fields` and moves
+//! `point_arrays` into the mesh's point_fields.
 //! \throw ParseError for a bad offset, a tet without 4 points, a point index out of range, an
 //! array of the wrong size, or a non-finite point (located with `locate_point(point index)`)
 core::TetMesh assemble_tet_mesh(std::vector<core::Vec3> points, const Locator& locate_point, const VtkCells& cells,
-                                std::vector<VtkArray> arrays, const std::string& name, std::vector<CellField>* fields);
+                                std::vector<VtkArray> arrays, std::vector<VtkArray> point_arrays,
+                                const std::string& name, std::vector<CellField>* fields);
 
 //! A whole input in memory. Files are read into storage that is not zero-filled first: for inputs of
 //! hundreds of megabytes, touching the memory once instead of twice is measurable.

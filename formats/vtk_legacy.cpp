@@ -211,11 +211,30 @@ std::vector<std::size_t> tet_cells(const VtkCells& cells, std::size_t n_points, 
 
 }  // namespace
 
+namespace {
+// Point data as the mesh's named point fields, each checked to hold a tuple per point.
+std::vector<core::PointField> point_fields(std::vector<VtkArray> arrays, std::size_t n_points) {
+  std::vector<core::PointField> fields;
+  for (VtkArray& array : arrays) {
+    const auto components = static_cast<std::size_t>(array.components);
+    if (array.values.size() != n_points * components)
+      throw core::ParseError("point array '" + array.name + "' has " + std::to_string(array.values.size()) +
+                                 " values for " + std::to_string(n_points) + " points of " +
+                                 std::to_string(components) + " component" + (components == 1 ? "" : "s"),
+                             array.where());
+    fields.push_back(core::PointField{std::move(array.name), array.components, std::move(array.values)});
+  }
+  return fields;
+}
+}  // namespace
+
 core::TetMesh assemble_tet_mesh(std::vector<core::Vec3> points, const Locator& locate_point, const VtkCells& cells,
-                                std::vector<VtkArray> arrays, const std::string& name, std::vector<CellField>* fields) {
+                                std::vector<VtkArray> arrays, std::vector<VtkArray> point_arrays,
+                                const std::string& name, std::vector<CellField>* fields) {
   check_points(points, locate_point);
   const std::vector<std::size_t> tets = tet_cells(cells, points.size(), name);
   core::TetMesh mesh;
+  mesh.point_fields = point_fields(std::move(point_arrays), points.size());
   mesh.points = std::move(points);
   mesh.tets.reserve(tets.size());
   const bool is_quadratic = !tets.empty() && cells.types[tets.front()] == vtk_quadratic_tetra;
@@ -442,7 +461,7 @@ class LegacyReader {
   std::size_t points_start_ = 0;
   int points_size_ = 8;
   VtkCells cells_;
-  std::vector<VtkArray> arrays_;
+  std::vector<VtkArray> arrays_, point_arrays_;
   Target target_ = Target::none;
   std::size_t target_count_ = 0;
 };
@@ -741,9 +760,10 @@ void LegacyReader::read_cell_types(std::size_t at) {
 
 void LegacyReader::keep_array(std::string_view name, int components, LegacyType type, std::vector<double> values,
                               std::size_t at) {
-  if (target_ != Target::cells) return;
-  arrays_.push_back(
-      VtkArray{decode_name(name), components, type.is_integer(), std::move(values), [this, at] { return where(at); }});
+  if (target_ == Target::none) return;
+  (target_ == Target::cells ? arrays_ : point_arrays_)
+      .push_back(VtkArray{decode_name(name), components, type.is_integer(), std::move(values),
+                          [this, at] { return where(at); }});
 }
 
 void LegacyReader::read_scalars(std::size_t at) {
@@ -805,8 +825,10 @@ void LegacyReader::read_attribute(const std::string& keyword, std::size_t at) {
   const std::string what = keyword + " " + name;
   const LegacyType array_type = type(what);
   std::vector<double> data = values<double>(product(n, per_tuple, what, at), array_type, what);
-  // Ids and flags are one value per cell, so they are cell fields too; vectors and tensors are not.
-  if (per_tuple == 1) keep_array(name, 1, array_type, std::move(data), at);
+  // Ids and flags are one value per cell, so they are cell fields too; vectors and tensors are kept
+  // as point data only (a displacement, a normal). Texture coordinates are not data to show.
+  if (per_tuple == 1 || (target_ == Target::points && keyword != "texture_coordinates"))
+    keep_array(name, static_cast<int>(per_tuple), array_type, std::move(data), at);
 }
 
 // VTK 5 writes "METADATA" (component names, information keys) after arrays, ended by a blank line.
@@ -860,7 +882,8 @@ core::TetMesh LegacyReader::read(std::vector<CellField>* fields) {
     cells_.locate_offset = cells_.locate_index = [this](std::size_t) { return where(text_.size()); };
   }
   const Locator locate_point = [this](std::size_t p) { return locate(points_start_, points_size_, 3 * p); };
-  return vtk_detail::assemble_tet_mesh(std::move(points_), locate_point, cells_, std::move(arrays_), name_, fields);
+  return vtk_detail::assemble_tet_mesh(std::move(points_), locate_point, cells_, std::move(arrays_),
+                                       std::move(point_arrays_), name_, fields);
 }
 
 // ---------------------------------------------------------------------------------------------

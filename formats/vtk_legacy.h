@@ -61,10 +61,13 @@ void write_vtk_polydata_file(const core::SurfaceMesh& mesh, const std::string& p
 //! array "region", or failing that one of the usual names of other tools ("cell_scalars" from
 //! TetGen -k, "gmsh:physical", "medit:ref", "tetgen:ref", "CellEntityIds", "MaterialIds").
 //! Single-component cell arrays (SCALARS, FIELD arrays) restricted to the tets go to `fields`.
-//! Point data is parsed and ignored. `name` names the input in errors.
+//! Point data (SCALARS, VECTORS, NORMALS, TENSORS, FIELD arrays; not colours or texture
+//! coordinates) goes to mesh.point_fields, one tuple per point of the file. `name` names the input
+//! in errors. Writers do not write point_fields (tools that renumber points would break them).
 //! \throw ParseError naming `name` and the line (ASCII) or byte offset (binary) for: not a VTK file,
 //! a dataset other than UNSTRUCTURED_GRID, truncated data, a bad number or keyword, counts that the
-//! file cannot hold, a point index out of range, a non-finite coordinate
+//! file cannot hold, a point index out of range, a non-finite coordinate, point data whose count is
+//! not the number of points
 //! \bug string, variant and unicode arrays are refused; polyhedron face streams are not read
 core::TetMesh read_vtk(std::istream& in, const std::string& name, std::vector<CellField>* fields = nullptr);
 

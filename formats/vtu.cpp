@@ -228,8 +228,8 @@ class VtuReader {
   void read_piece(const pugi::xml_node& piece);
   void read_points(const pugi::xml_node& piece, std::size_t n_points);
   void read_cells(const pugi::xml_node& piece, std::size_t n_cells, std::size_t point_base);
-  std::vector<VtkArray> read_cell_arrays(const pugi::xml_node& piece, std::size_t n_cells);
-  void merge_arrays(std::vector<VtkArray> arrays);
+  std::vector<VtkArray> read_arrays(const pugi::xml_node& piece, const char* section, std::size_t n_tuples);
+  void merge_arrays(std::vector<VtkArray>& merged, std::vector<VtkArray> arrays) const;
 
   std::string_view text_;
   std::string name_;
@@ -245,7 +245,7 @@ class VtuReader {
   // The pieces, merged.
   std::vector<core::Vec3> points_;
   VtkCells cells_;
-  std::vector<VtkArray> arrays_;
+  std::vector<VtkArray> arrays_, point_arrays_;
   std::vector<Span> point_spans_, offset_spans_, index_spans_;
   std::size_t n_pieces_ = 0;
 };
@@ -513,7 +513,8 @@ void VtuReader::read_piece(const pugi::xml_node& piece) {
   const std::size_t point_base = points_.size();
   read_points(piece, n_points);
   if (n_cells > 0) read_cells(piece, n_cells, point_base);
-  merge_arrays(read_cell_arrays(piece, n_cells));
+  merge_arrays(arrays_, read_arrays(piece, "CellData", n_cells));
+  merge_arrays(point_arrays_, read_arrays(piece, "PointData", n_points));
   ++n_pieces_;
 }
 
@@ -558,16 +559,18 @@ void VtuReader::read_cells(const pugi::xml_node& piece, std::size_t n_cells, std
   cells_.types.insert(cells_.types.end(), types.values.begin(), types.values.end());
 }
 
-std::vector<VtkArray> VtuReader::read_cell_arrays(const pugi::xml_node& piece, std::size_t n_cells) {
+// The numeric arrays of a piece's CellData or PointData (`section`), `n_tuples` tuples each.
+std::vector<VtkArray> VtuReader::read_arrays(const pugi::xml_node& piece, const char* section, std::size_t n_tuples) {
   std::vector<VtkArray> arrays;
-  for (const pugi::xml_node& array : piece.child("CellData").children("DataArray")) {
+  for (const pugi::xml_node& array : piece.child(section).children("DataArray")) {
     const std::string name = array.attribute("Name").as_string();
     const int components = array.attribute("NumberOfComponents").as_int(1);
     const std::optional<ScalarType> type = xml_type(array.attribute("type").as_string());
-    if (!type || components < 1) continue;  // e.g. String arrays: not cell scalars
-    const auto per_cell = static_cast<std::size_t>(components);
-    if (n_cells > std::numeric_limits<std::size_t>::max() / 16 / per_cell) fail_at("corrupt NumberOfCells", piece);
-    Decoded<double> values = decode<double>(array, n_cells * per_cell, "DataArray '" + name + "'");
+    if (!type || components < 1) continue;  // e.g. String arrays: not numbers to show or compute with
+    const auto per_tuple = static_cast<std::size_t>(components);
+    if (n_tuples > std::numeric_limits<std::size_t>::max() / 16 / per_tuple)
+      fail_at(std::string("corrupt ") + (section[0] == 'C' ? "NumberOfCells" : "NumberOfPoints"), piece);
+    Decoded<double> values = decode<double>(array, n_tuples * per_tuple, "DataArray '" + name + "'");
     const std::vector<Span> spans{values.span};
     arrays.push_back(VtkArray{name, components, type->kind != ScalarKind::real, std::move(values.values),
                               [this, spans] { return locate(spans, 0); }});
@@ -575,14 +578,14 @@ std::vector<VtkArray> VtuReader::read_cell_arrays(const pugi::xml_node& piece, s
   return arrays;
 }
 
-// Cell arrays of several pieces: those of the first, kept while every later piece has them too.
-void VtuReader::merge_arrays(std::vector<VtkArray> arrays) {
+// Arrays of several pieces: those of the first, kept while every later piece has them too.
+void VtuReader::merge_arrays(std::vector<VtkArray>& merged_arrays, std::vector<VtkArray> arrays) const {
   if (n_pieces_ == 0) {
-    arrays_ = std::move(arrays);
+    merged_arrays = std::move(arrays);
     return;
   }
   std::vector<VtkArray> kept;
-  for (VtkArray& merged : arrays_) {
+  for (VtkArray& merged : merged_arrays) {
     const auto it = std::find_if(arrays.begin(), arrays.end(), [&](const VtkArray& a) {
       return a.name == merged.name && a.components == merged.components;
     });
@@ -591,7 +594,7 @@ void VtuReader::merge_arrays(std::vector<VtkArray> arrays) {
     merged.is_integer = merged.is_integer && it->is_integer;
     kept.push_back(std::move(merged));
   }
-  arrays_ = std::move(kept);
+  merged_arrays = std::move(kept);
 }
 
 core::TetMesh VtuReader::read(std::vector<CellField>* fields) {
@@ -607,7 +610,8 @@ core::TetMesh VtuReader::read(std::vector<CellField>* fields) {
   cells_.locate_offset = [this](std::size_t i) { return locate(offset_spans_, i); };
   cells_.locate_index = [this](std::size_t i) { return locate(index_spans_, i); };
   const Locator locate_point = [this](std::size_t p) { return locate(point_spans_, 3 * p); };
-  return vtk_detail::assemble_tet_mesh(std::move(points_), locate_point, cells_, std::move(arrays_), name_, fields);
+  return vtk_detail::assemble_tet_mesh(std::move(points_), locate_point, cells_, std::move(arrays_),
+                                       std::move(point_arrays_), name_, fields);
 }
 
 }  // namespace

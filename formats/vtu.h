@@ -17,7 +17,8 @@ namespace formats {
 
 //! \brief Reads a VTK XML UnstructuredGrid with the semantics of read_vtk(): tetrahedra only (other
 //! cells skipped with one warning), region from the cell array "region" (or the usual names of other
-//! tools), single-component cell arrays of the tets in `fields`. `name` names the input in errors.
+//! tools), single-component cell arrays of the tets in `fields`, numeric PointData arrays in
+//! mesh.point_fields (of several pieces, those every piece has). `name` names the input in errors.
 //! \throw ParseError naming `name` and the line (XML, inline arrays) or byte offset (appended data)
 //! for: malformed XML, not a VTKFile, a dataset other than UnstructuredGrid, an unsupported format,
 //! type or compressor, truncated data, bad base64 or zlib data, sizes the file cannot hold, a point

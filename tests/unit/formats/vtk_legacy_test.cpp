@@ -1,5 +1,6 @@
 #include "formats/vtk_legacy.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <functional>
@@ -402,11 +403,41 @@ def make_grid():
     pd = vtk.vtkFloatArray(); pd.SetName("temperature"); pd.SetNumberOfComponents(3)
     for i in range(30): pd.InsertNextTuple3(i, 2 * i, 3 * i)
     g.GetPointData().AddArray(pd)
+    # Active scalars and vectors (legacy SCALARS and VECTORS) beside the plain array (a FIELD).
+    pressure = vtk.vtkDoubleArray(); pressure.SetName("pressure")
+    for i in range(30): pressure.InsertNextValue(math.sin(i) / 3)
+    g.GetPointData().SetScalars(pressure)
+    u = vtk.vtkDoubleArray(); u.SetName("displacement"); u.SetNumberOfComponents(3)
+    for i in range(30): u.InsertNextTuple3(i / 7, -i / 9, math.cos(i))
+    g.GetPointData().SetVectors(u)
     fd = vtk.vtkIntArray(); fd.SetName("provenance_id"); fd.InsertNextValue(42)
     g.GetFieldData().AddArray(fd)
     expected = {"points": coords, "tets": tets, "region": tet_region, "q": tet_q, "skipped": 6}
     return g, expected
+
+def point_data(grid):
+    data = grid.GetPointData()
+    arrays = {}
+    for a in range(data.GetNumberOfArrays()):
+        array = data.GetArray(a)
+        n = array.GetNumberOfComponents()
+        arrays[array.GetName()] = [n, [array.GetComponent(i, k) for i in range(array.GetNumberOfTuples()) for k in range(n)]]
+    return arrays
 )";
+
+// Every point array VTK (or meshio) reads from the file, as [components, values], is a point field
+// with the same components and values.
+void expect_point_fields(const core::TetMesh& mesh, const nlohmann::json& expected) {
+  ASSERT_EQ(mesh.point_fields.size(), expected.size());
+  for (const auto& [name, array] : expected.items()) {
+    SCOPED_TRACE(name);
+    const auto it = std::find_if(mesh.point_fields.begin(), mesh.point_fields.end(),
+                                 [&](const core::PointField& f) { return f.name == name; });
+    ASSERT_NE(it, mesh.point_fields.end());
+    EXPECT_EQ(it->components, array[0].get<int>());
+    EXPECT_EQ(it->values, array[1].get<std::vector<double>>());
+  }
+}
 
 void expect_grid(const core::TetMesh& mesh, const std::vector<CellField>& fields, const nlohmann::json& expected,
                  const std::string& name) {
@@ -442,6 +473,8 @@ for name, binary, version in [("ascii51", False, 51), ("binary51", True, 51), ("
     expected[name] = [list(back.GetPoint(i)) for i in range(back.GetNumberOfPoints())]
     q = back.GetCellData().GetArray("q")
     expected[name + "_q"] = [q.GetValue(c) for c in range(back.GetNumberOfCells()) if back.GetCellType(c) == vtk.VTK_TETRA]
+    expected[name + "_point_data"] = point_data(back)
+    assert len(expected[name + "_point_data"]) == 3
 print(json.dumps(expected))
 )",
                                &out));
@@ -466,6 +499,7 @@ print(json.dumps(expected))
     ASSERT_NE(find_field(fields, "region"), nullptr);
     EXPECT_TRUE(find_field(fields, "region")->is_integer);
     EXPECT_EQ(fields.size(), 2u) << "point data and dataset field data are not cell fields";
+    expect_point_fields(mesh, expected[std::string(name) + "_point_data"]);
   }
 }
 
@@ -621,6 +655,25 @@ TEST(VtkLegacy, ReadsHandwrittenVariants) {
   EXPECT_EQ(fields[1].values, (std::vector<double>{0.5, 0.125}));
   EXPECT_EQ(fields[2].name, "ids");
   EXPECT_EQ(fields[2].values, (std::vector<double>{100, 102}));
+  ASSERT_EQ(mesh.point_fields.size(), 1u) << "colours are not point data to keep";
+  EXPECT_EQ(mesh.point_fields[0].name, "t");
+  EXPECT_EQ(mesh.point_fields[0].components, 1);
+  EXPECT_EQ(mesh.point_fields[0].values, (std::vector<double>{1, 2, 3, 4, 5}));
+}
+
+TEST(VtkLegacyErrors, PointDataOfTheWrongCountNamesTheArrayAndLine) {
+  const std::string text =
+      "# vtk DataFile Version 2.0\nt\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 4 double\n0 0 0 1 0 0 0 1 0 0 0 1\n"
+      "CELLS 1 5\n4 0 1 2 3\nCELL_TYPES 1\n10\nPOINT_DATA 3\nVECTORS u double\n1 2 3 4 5 6 7 8 9\n";
+  try {
+    read_text(text);
+    FAIL() << "expected a ParseError";
+  } catch (const core::ParseError& error) {
+    EXPECT_NE(std::string(error.what()).find("point array 'u' has 9 values for 4 points of 3 components"),
+              std::string::npos)
+        << error.what();
+    EXPECT_EQ(error.where().line, 12);
+  }
 }
 
 TEST(VtkLegacy, RegionFallsBackToOtherToolsNamesInOrder) {

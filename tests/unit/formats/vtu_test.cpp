@@ -1,5 +1,6 @@
 #include "formats/vtu.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <functional>
@@ -96,6 +97,20 @@ std::size_t appended_offset(const std::string& text, const std::string& name) {
 
 // Tets with a triangle and a quad among them, "region" (Int32) and "q" (Float64) cell data, and a
 // point array. Expected values are those of the construction.
+// Every point array VTK (or meshio) reads from the file, as [components, values], is a point field
+// with the same components and values.
+void expect_point_fields(const core::TetMesh& mesh, const nlohmann::json& expected) {
+  ASSERT_EQ(mesh.point_fields.size(), expected.size());
+  for (const auto& [name, array] : expected.items()) {
+    SCOPED_TRACE(name);
+    const auto it = std::find_if(mesh.point_fields.begin(), mesh.point_fields.end(),
+                                 [&](const core::PointField& f) { return f.name == name; });
+    ASSERT_NE(it, mesh.point_fields.end());
+    EXPECT_EQ(it->components, array[0].get<int>());
+    EXPECT_EQ(it->values, array[1].get<std::vector<double>>());
+  }
+}
+
 const char* vtk_grid_python = R"(
 import json, math, vtk
 def make_grid():
@@ -119,6 +134,13 @@ def make_grid():
     pd = vtk.vtkFloatArray(); pd.SetName("temperature"); pd.SetNumberOfComponents(3)
     for i in range(30): pd.InsertNextTuple3(i, 2 * i, 3 * i)
     g.GetPointData().AddArray(pd)
+    # Active scalars and vectors (legacy SCALARS and VECTORS) beside the plain array (a FIELD).
+    pressure = vtk.vtkDoubleArray(); pressure.SetName("pressure")
+    for i in range(30): pressure.InsertNextValue(math.sin(i) / 3)
+    g.GetPointData().SetScalars(pressure)
+    u = vtk.vtkDoubleArray(); u.SetName("displacement"); u.SetNumberOfComponents(3)
+    for i in range(30): u.InsertNextTuple3(i / 7, -i / 9, math.cos(i))
+    g.GetPointData().SetVectors(u)
     return g, {"points": coords, "tets": tets, "region": tet_region, "q": tet_q}
 
 def read_back(path):
@@ -126,7 +148,17 @@ def read_back(path):
     b = r.GetOutput()
     q = b.GetCellData().GetArray("q")
     return {"points": [list(b.GetPoint(i)) for i in range(b.GetNumberOfPoints())],
-            "q": [q.GetValue(c) for c in range(b.GetNumberOfCells()) if b.GetCellType(c) == vtk.VTK_TETRA]}
+            "q": [q.GetValue(c) for c in range(b.GetNumberOfCells()) if b.GetCellType(c) == vtk.VTK_TETRA],
+            "point_data": point_data(b)}
+
+def point_data(grid):
+    data = grid.GetPointData()
+    arrays = {}
+    for a in range(data.GetNumberOfArrays()):
+        array = data.GetArray(a)
+        n = array.GetNumberOfComponents()
+        arrays[array.GetName()] = [n, [array.GetComponent(i, k) for i in range(array.GetNumberOfTuples()) for k in range(n)]]
+    return arrays
 )";
 
 struct WriterCase {
@@ -213,6 +245,8 @@ TEST(Vtu, ReadsEveryVtkWriterMode) {
     ASSERT_NE(q, nullptr);
     EXPECT_FALSE(q->is_integer);
     EXPECT_EQ(q->values, expected[c.file]["q"].get<std::vector<double>>());
+    ASSERT_EQ(expected[c.file]["point_data"].size(), 3u);
+    expect_point_fields(mesh, expected[c.file]["point_data"]);
   }
 }
 
@@ -282,7 +316,9 @@ tets = np.array([[i, i + 1, i + 3, i + 2] for i in range(8)])
 tris = np.array([[i, i + 1, i + 2] for i in range(3)])
 mesh = meshio.Mesh(points, [("triangle", tris), ("tetra", tets)],
                    cell_data={"medit:ref": [np.zeros(3, dtype=np.int64), np.arange(8, dtype=np.int64) + 20],
-                              "weight": [np.ones(3), np.linspace(0, 1, 8)]})
+                              "weight": [np.ones(3), np.linspace(0, 1, 8)]},
+                   point_data={"displacement": np.array([[i / 7, -i / 3, np.cos(i)] for i in range(12)]),
+                               "id": np.arange(12, dtype=np.int32)})
 d = ")" + dir.path() + R"("
 meshio.write(d + "/zlib.vtu", mesh)
 meshio.write(d + "/plain.vtu", mesh, compression=None)
@@ -290,7 +326,10 @@ meshio.write(d + "/ascii.vtu", mesh, binary=False)
 print(json.dumps({"points": {n: meshio.read(d + "/" + n + ".vtu").points.tolist() for n in ["zlib", "plain", "ascii"]},
                   "exact": points.tolist(), "tets": tets.tolist(),
                   "region": (np.arange(8) + 20).tolist(), "exact_weight": np.linspace(0, 1, 8).tolist(),
-                  "weight": {n: meshio.read(d + "/" + n + ".vtu").cell_data["weight"][1].tolist() for n in ["zlib", "plain", "ascii"]}}))
+                  "weight": {n: meshio.read(d + "/" + n + ".vtu").cell_data["weight"][1].tolist() for n in ["zlib", "plain", "ascii"]},
+                  "point_data": {n: {k: [v.shape[1] if v.ndim == 2 else 1, v.ravel().tolist()]
+                                     for k, v in meshio.read(d + "/" + n + ".vtu").point_data.items()}
+                                 for n in ["zlib", "plain", "ascii"]}}))
 )",
                                &out));
   const nlohmann::json expected = nlohmann::json::parse(out);
@@ -304,6 +343,8 @@ print(json.dumps({"points": {n: meshio.read(d + "/" + n + ".vtu").points.tolist(
     EXPECT_NE(testing::internal::GetCapturedStderr().find("skipped 3 non-tetrahedral cells"), std::string::npos);
     expect_same_points(mesh.points, json_points(expected["points"][name]));
     if (std::string(name) != "ascii") expect_same_points(mesh.points, json_points(expected["exact"]));
+    ASSERT_EQ(expected["point_data"][name].size(), 2u);
+    expect_point_fields(mesh, expected["point_data"][name]);
     EXPECT_EQ(mesh.tets, json_tets(expected["tets"]));
     ASSERT_TRUE(mesh.has_region()) << "medit:ref becomes the region";
     EXPECT_EQ(regions(mesh), expected["region"].get<std::vector<double>>());

@@ -29,42 +29,57 @@ namespace {
 const core::LabelMeshParams kDefaults;  // the library's defaults are the tool's; it checks every range
 
 core::cli::Spec spec() {
-  return core::cli::Spec("vol2tet", "tetrahedral mesh straight from a label volume (CGAL Mesh_3), at a minimum dihedral angle")
+  return core::cli::Spec("vol2tet",
+                         "tetrahedral mesh straight from a label volume (CGAL Mesh_3), at a minimum dihedral angle")
       .input("input", "volume (.vdb, '-' = stdin): a 'labels' grid (dcm2vol), or a 0/255 mask (volseg) as label 1")
-      .output("basename of the outputs OUT.node, OUT.ele, OUT.face (boundary and interface faces, normals into the "
-              "mesh, marker = label), OUT.vtk and OUT.surf.ply (the boundary, per-face region/region2); or one file in the "
-              "format of its extension (.inp, .bdf, .cdb, .msh, .feb, .vtu, .mesh: see tet2fem) and OUT.surf.ply")
+      .output(
+          "basename of the outputs OUT.node, OUT.ele, OUT.face (boundary and interface faces, normals into the "
+          "mesh, marker = label), OUT.vtk and OUT.surf.ply (the boundary, per-face region/region2); or one file in the "
+          "format of its extension (.inp, .bdf, .cdb, .msh, .feb, .vtu, .mesh: see tet2fem) and OUT.surf.ply")
       .list("label", "label to mesh, repeatable or comma-separated (default: the only label of the volume)")
       .flag("all-labels", "mesh every label of the volume as one conforming mesh (region attribute = label)")
-      .option("size", kDefaults.size, "element size in voxels (of the smallest spacing), > 0; the sizes below that are 0 "
-                                      "follow it: facet size = size, facet distance = 0.2 size, cell size = 1.5 size voxels")
-      .option("max-tets", 0, "at most this many tets: every size is coarsened by one factor until the mesh fits, the "
-                             "size used is reported (0 = no bound)")
+      .option("size", kDefaults.size,
+              "element size in voxels (of the smallest spacing), > 0; the sizes below that are 0 "
+              "follow it: facet size = size, facet distance = 0.2 size, cell size = 1.5 size voxels")
+      .option("max-tets", 0,
+              "at most this many tets: every size is coarsened by one factor until the mesh fits, the "
+              "size used is reported (0 = no bound)")
       .option("facet-angle", kDefaults.facet_angle, "lower bound on surface triangle angles, degrees, in (0, 30]")
       .option("facet-size", 0.0, "upper bound on surface Delaunay ball radii, mm (0 = from --size)")
-      .option("facet-distance", 0.0, "upper bound on the distance of surface triangles to the label boundary, mm "
-                                     "(0 = from --size)")
-      .option("cell-radius-edge", kDefaults.cell_radius_edge, "upper bound on tet circumradius / shortest edge, at least 1")
-      .list("cell-size", "upper bound on tet circumradii, mm (default: from --size); L=S sets it for label L, repeatable")
-      .option("min-dihedral", kDefaults.min_dihedral, "wanted minimum dihedral angle, degrees, in [0, 60]: the sliver "
-                                                      "removal (and --exude) aim at it")
-      .option("max-dihedral", kDefaults.max_dihedral, "wanted maximum dihedral angle, degrees, in [90, 180] (180 = "
-                                                      "none): the sliver removal improves the worse end of each tet")
-      .option("shape-passes", kDefaults.shape_passes, "passes of shape smoothing (optimal Delaunay positions, kept where "
-                                                      "they raise the radius ratio) before the sliver removal")
-      .option("tries", kDefaults.tries, "runs with seeds --seed, --seed+1, ... until --min-dihedral and --max-dihedral "
-                                        "are met; the best is kept (at least 1)")
+      .option("facet-distance", 0.0,
+              "upper bound on the distance of surface triangles to the label boundary, mm "
+              "(0 = from --size)")
+      .option("cell-radius-edge", kDefaults.cell_radius_edge,
+              "upper bound on tet circumradius / shortest edge, at least 1")
+      .list("cell-size",
+            "upper bound on tet circumradii, mm (default: from --size); L=S sets it for label L, repeatable")
+      .option("min-dihedral", kDefaults.min_dihedral,
+              "wanted minimum dihedral angle, degrees, in [0, 60]: the sliver "
+              "removal (and --exude) aim at it")
+      .option("max-dihedral", kDefaults.max_dihedral,
+              "wanted maximum dihedral angle, degrees, in [90, 180] (180 = "
+              "none): the sliver removal improves the worse end of each tet")
+      .option("shape-passes", kDefaults.shape_passes,
+              "passes of shape smoothing (optimal Delaunay positions, kept where "
+              "they raise the radius ratio) before the sliver removal")
+      .option("tries", kDefaults.tries,
+              "runs with seeds --seed, --seed+1, ... until --min-dihedral and --max-dihedral "
+              "are met; the best is kept (at least 1)")
       .option("seed", 0, "first seed (the initial surface points' ray directions)", core::cli::at_least(0))
-      .option("perturb", "", "sliver bounds of CGAL's perturbation passes before the sliver removal, degrees, comma-separated "
-                             "(0 = as far as it goes; default none: slow, and our sliver removal reaches the target "
-                             "faster)")
+      .option("perturb", "",
+              "sliver bounds of CGAL's perturbation passes before the sliver removal, degrees, comma-separated "
+              "(0 = as far as it goes; default none: slow, and our sliver removal reaches the target "
+              "faster)")
       .flag("no-sliver-removal", "no edge removal, flips and vertex smoothing at the end (CGAL's phases only)")
-      .flag("exude", "CGAL's sliver exudation at --min-dihedral before the sliver removal (can run for very long: over "
-                     "20 min on the frog's lung)")
-      .option("lloyd", kDefaults.lloyd_iterations, "CGAL's Lloyd smoothing iterations before the sliver removal (0 = "
-                                                   "none; 20 raise the mean alpha by about 0.04 at 2-4 times the time)")
-      .option("time-limit", 0.0, "seconds per optimisation phase of a try (0 = none); a limit makes the result depend "
-                                 "on the machine's speed")
+      .flag("exude",
+            "CGAL's sliver exudation at --min-dihedral before the sliver removal (can run for very long: over "
+            "20 min on the frog's lung)")
+      .option("lloyd", kDefaults.lloyd_iterations,
+              "CGAL's Lloyd smoothing iterations before the sliver removal (0 = "
+              "none; 20 raise the mean alpha by about 0.04 at 2-4 times the time)")
+      .option("time-limit", 0.0,
+              "seconds per optimisation phase of a try (0 = none); a limit makes the result depend "
+              "on the machine's speed")
       .option("min-component", 0, "drop connected components (6-connected) of fewer voxels, reported as dropped")
       .option("thin-size", 0.0, "facet and cell size on parts 1-2 voxels thick, mm (0 = the smallest voxel spacing)")
       .flag("no-thin", "no finer sizes on thin parts")
@@ -134,7 +149,8 @@ core::LabelMeshParams mesh_params(const core::cli::Args& args, const core::Volum
   for (const std::string& item : split_commas(args.get<std::string>("perturb"))) {
     char* end = nullptr;
     const double bound = std::strtod(item.c_str(), &end);
-    if (item.empty() || *end != '\0') throw core::UsageError("--perturb wants angles separated by commas, got '" + item + "'");
+    if (item.empty() || *end != '\0')
+      throw core::UsageError("--perturb wants angles separated by commas, got '" + item + "'");
     p.perturb_ladder.push_back(bound);
   }
   p.sliver_removal = !args.flag("no-sliver-removal");
@@ -152,7 +168,8 @@ core::LabelMeshParams mesh_params(const core::cli::Args& args, const core::Volum
   for (const std::string& given : args.list("label"))
     for (const std::string& item : split_commas(given)) items.push_back(item);
   for (const std::string& item : items) p.labels.push_back(parse_label(item));
-  if (args.flag("all-labels") && !p.labels.empty()) throw core::UsageError("--all-labels and --label exclude each other");
+  if (args.flag("all-labels") && !p.labels.empty())
+    throw core::UsageError("--all-labels and --label exclude each other");
   if (volume.kind() == core::VolumeKind::labels && p.labels.empty() && !args.flag("all-labels")) {
     const auto counts = volume.label_counts();
     if (counts.size() > 1)
@@ -262,34 +279,49 @@ void run(const core::cli::Args& args, core::cli::Report& report) {
                       core::cli::format_number(c.position.y, 4) + ", " + core::cli::format_number(c.position.z, 4) +
                       ") mm was not meshed (" + where + ")");
     }
-    labels[std::to_string(l.label)] = {{"voxels", l.voxels},
-                                       {"components", l.components},
-                                       {"components_meshed", l.components_meshed},
-                                       {"components_dropped", l.components_dropped},
-                                       {"components_lost", lost_parts},
-                                       {"dropped", dropped},
-                                       {"thin_voxels", l.thin_voxels},
-                                       {"components_partly_lost", partly_lost},
-                                       {"voxels_covered", l.voxels_covered},
-                                       {"covered", l.voxels > 0 ? static_cast<double>(l.voxels_covered) / static_cast<double>(l.voxels) : 0.0},
-                                       {"volume_error", l.voxel_volume > 0 ? l.volume / l.voxel_volume - 1 : 0.0},
-                                       {"tets", l.tets},
-                                       {"volume", l.volume},
-                                       {"voxel_volume", l.voxel_volume}};
+    labels[std::to_string(l.label)] = {
+        {"voxels", l.voxels},
+        {"components", l.components},
+        {"components_meshed", l.components_meshed},
+        {"components_dropped", l.components_dropped},
+        {"components_lost", lost_parts},
+        {"dropped", dropped},
+        {"thin_voxels", l.thin_voxels},
+        {"components_partly_lost", partly_lost},
+        {"voxels_covered", l.voxels_covered},
+        {"covered", l.voxels > 0 ? static_cast<double>(l.voxels_covered) / static_cast<double>(l.voxels) : 0.0},
+        {"volume_error", l.voxel_volume > 0 ? l.volume / l.voxel_volume - 1 : 0.0},
+        {"tets", l.tets},
+        {"volume", l.volume},
+        {"voxel_volume", l.voxel_volume}};
   }
   nlohmann::json tries = nlohmann::json::array();
   for (const auto& t : result.tries) {
     nlohmann::json p = nlohmann::json::object();
     for (const auto& phase : t.phases) p[phase.name] = phase.seconds;
     const core::SliverRemovalStats& r = t.sliver_removal;
-    const nlohmann::json removal = {{"min_before", r.min_before},        {"min_after", r.min_after},
-                                    {"max_before", r.max_before},        {"max_after", r.max_after},
-                                    {"shape_moves", r.shape_moves},      {"below_before", r.below_before},    {"below_after", r.below_after},
-                                    {"edge_removals", r.edge_removals},  {"face_flips", r.face_flips},
-                                    {"vertex_moves", r.vertex_moves},    {"surface_vertex_moves", r.surface_vertex_moves},
-                                    {"boundary_flips", r.boundary_flips}, {"interface_flips", r.interface_flips}, {"vertex_insertions", r.vertex_insertions}, {"passes", r.passes}};
-    nlohmann::json entry = {{"seed", t.seed}, {"min_dihedral", t.min_dihedral}, {"max_dihedral", t.max_dihedral}, {"tets", t.tets}, {"seconds", t.seconds},
-                            {"phases", p}, {"sliver_removal", removal}};
+    const nlohmann::json removal = {{"min_before", r.min_before},
+                                    {"min_after", r.min_after},
+                                    {"max_before", r.max_before},
+                                    {"max_after", r.max_after},
+                                    {"shape_moves", r.shape_moves},
+                                    {"below_before", r.below_before},
+                                    {"below_after", r.below_after},
+                                    {"edge_removals", r.edge_removals},
+                                    {"face_flips", r.face_flips},
+                                    {"vertex_moves", r.vertex_moves},
+                                    {"surface_vertex_moves", r.surface_vertex_moves},
+                                    {"boundary_flips", r.boundary_flips},
+                                    {"interface_flips", r.interface_flips},
+                                    {"vertex_insertions", r.vertex_insertions},
+                                    {"passes", r.passes},
+                                    {"shape_passes", r.shape_passes},
+                                    {"shape_seconds", r.shape_seconds},
+                                    {"removal_seconds", r.removal_seconds}};
+    nlohmann::json entry = {
+        {"seed", t.seed},           {"min_dihedral", t.min_dihedral}, {"max_dihedral", t.max_dihedral},
+        {"tets", t.tets},           {"seconds", t.seconds},           {"phases", p},
+        {"sliver_removal", removal}};
     if (!t.error.empty()) {
       entry["error"] = t.error;
       core::log::warn("try with seed " + std::to_string(t.seed) + " failed: " + t.error + " (" + where + ")");

@@ -14,9 +14,9 @@
 #include "libcore/tetmesh/label_mesh_cgal.h"
 #include "libcore/tetmesh/sliver_removal.h"
 #include "libcore/tetmesh/tet_quality.h"
+#include "libcore/util/seconds_since.h"
 #include "libcore/volume/dense_block.h"
 #include "libcore/volume/distance_transform.h"
-#include "libcore/util/seconds_since.h"
 
 namespace core {
 
@@ -25,7 +25,7 @@ namespace {
 using detail::CgalMesh;
 using detail::LabelBlock;
 
-constexpr int margin = 2;  // background voxels around the selection, so that every surface closes
+constexpr int margin = 2;                  // background voxels around the selection, so that every surface closes
 constexpr std::size_t min_thin_part = 20;  // voxels
 constexpr int kMaxSizeRounds = 10;         // meshes made to fit max_tets at most
 constexpr double kPartlyLostBelow = 0.95;  // fraction of a meshed component's voxels covered
@@ -39,7 +39,7 @@ std::size_t offset_of(const std::array<int, 3>& size, int i, int j, int k) {
 // The selected labels as subdomains 1..n over the box of their voxels plus the margin.
 struct Selection {
   LabelBlock block;
-  std::array<int, 3> first{0, 0, 0};  // volume index of block voxel (0, 0, 0)
+  std::array<int, 3> first{0, 0, 0};   // volume index of block voxel (0, 0, 0)
   std::vector<std::int32_t> label_of;  // subdomain -> label, [0] = 0
   std::vector<std::size_t> voxels;     // per subdomain
 };
@@ -82,9 +82,9 @@ Selection select_labels(const Volume& volume, const std::vector<std::int32_t>& l
     b.spacing[a] = volume.geometry().spacing[a];
     s.first[a] = stored.first[a] + lo[a] - margin;
   }
-  b.subdomain.assign(static_cast<std::size_t>(b.size[0]) * static_cast<std::size_t>(b.size[1]) *
-                         static_cast<std::size_t>(b.size[2]),
-                     0);
+  b.subdomain.assign(
+      static_cast<std::size_t>(b.size[0]) * static_cast<std::size_t>(b.size[1]) * static_cast<std::size_t>(b.size[2]),
+      0);
   s.voxels.assign(s.label_of.size(), 0);
   for (int k = lo[2]; k <= hi[2]; ++k)
     for (int j = lo[1]; j <= hi[1]; ++j)
@@ -178,11 +178,11 @@ WorldMesh to_world(const CgalMesh& m, const Selection& s, const GridGeometry& g)
   WorldMesh w;
   w.points.reserve(m.points.size());
   for (const Vec3& p : m.points)
-    w.points.push_back(g.to_world(p.x / g.spacing[0] + s.first[0], p.y / g.spacing[1] + s.first[1],
-                                  p.z / g.spacing[2] + s.first[2]));
+    w.points.push_back(
+        g.to_world(p.x / g.spacing[0] + s.first[0], p.y / g.spacing[1] + s.first[1], p.z / g.spacing[2] + s.first[2]));
   const auto& d = g.direction;
-  const double det = d[0] * (d[4] * d[8] - d[5] * d[7]) - d[1] * (d[3] * d[8] - d[5] * d[6]) +
-                     d[2] * (d[3] * d[7] - d[4] * d[6]);
+  const double det =
+      d[0] * (d[4] * d[8] - d[5] * d[7]) - d[1] * (d[3] * d[8] - d[5] * d[6]) + d[2] * (d[3] * d[7] - d[4] * d[6]);
   w.is_mirrored = det < 0;
   w.tets = m.tets;
   if (w.is_mirrored)
@@ -190,8 +190,9 @@ WorldMesh to_world(const CgalMesh& m, const Selection& s, const GridGeometry& g)
   w.min_dihedral = m.tets.empty() ? 0 : 180;
   w.max_dihedral = 0;
   for (const auto& t : w.tets) {
-    const TetMetrics q = tet_metrics(w.points[static_cast<std::size_t>(t[0])], w.points[static_cast<std::size_t>(t[1])],
-                                     w.points[static_cast<std::size_t>(t[2])], w.points[static_cast<std::size_t>(t[3])]);
+    const TetMetrics q =
+        tet_metrics(w.points[static_cast<std::size_t>(t[0])], w.points[static_cast<std::size_t>(t[1])],
+                    w.points[static_cast<std::size_t>(t[2])], w.points[static_cast<std::size_t>(t[3])]);
     w.min_dihedral = std::min(w.min_dihedral, q.volume > 0 ? q.min_dihedral : 0.0);
     w.max_dihedral = std::max(w.max_dihedral, q.volume > 0 ? q.max_dihedral : 180.0);
   }
@@ -203,7 +204,6 @@ double range_quality(const WorldMesh& w, const LabelMeshParams& p) {
   return p.max_dihedral < 180 ? std::min(w.min_dihedral, p.min_dihedral + p.max_dihedral - w.max_dihedral)
                               : w.min_dihedral;
 }
-
 
 // --- stage: the options, checked once, each against its one range ---
 
@@ -221,14 +221,16 @@ std::string number(double x) {
 void check_params(const LabelMeshParams& p) {
   const auto positive_or_derived = [](double x) { return x == 0 || (x > 0 && std::isfinite(x)); };
   const std::string derived = " must be a positive number of millimetres (0 = from the element size), got ";
-  check_range(p.size > 0 && std::isfinite(p.size), "element size must be a positive number of voxels, got " + number(p.size));
+  check_range(p.size > 0 && std::isfinite(p.size),
+              "element size must be a positive number of voxels, got " + number(p.size));
   check_range(positive_or_derived(p.facet_size), "facet size" + derived + number(p.facet_size));
   check_range(positive_or_derived(p.facet_distance), "facet distance" + derived + number(p.facet_distance));
   check_range(positive_or_derived(p.cell_size), "cell size" + derived + number(p.cell_size));
   for (const auto& [label, size] : p.label_cell_size)
     check_range(size > 0 && std::isfinite(size), "cell size of label " + std::to_string(label) +
                                                      " must be a positive number of millimetres, got " + number(size));
-  check_range(p.facet_angle > 0 && p.facet_angle <= 30, "facet angle must be in (0, 30] degrees, got " + number(p.facet_angle));
+  check_range(p.facet_angle > 0 && p.facet_angle <= 30,
+              "facet angle must be in (0, 30] degrees, got " + number(p.facet_angle));
   check_range(p.cell_radius_edge >= 1 && std::isfinite(p.cell_radius_edge),
               "cell radius-edge ratio must be at least 1, got " + number(p.cell_radius_edge));
   check_range(p.min_dihedral >= 0 && p.min_dihedral <= 60,
@@ -241,7 +243,8 @@ void check_params(const LabelMeshParams& p) {
   for (const double bound : p.perturb_ladder)
     check_range(bound >= 0 && bound < 70, "perturbation bounds must be in [0, 70) degrees, got " + number(bound));
   check_range(p.phase_time_limit >= 0, "time limit must not be negative");
-  check_range(p.thin_size >= 0 && std::isfinite(p.thin_size), "thin size must not be negative, got " + number(p.thin_size));
+  check_range(p.thin_size >= 0 && std::isfinite(p.thin_size),
+              "thin size must not be negative, got " + number(p.thin_size));
   check_range(p.surface_error >= 0 && std::isfinite(p.surface_error),
               "surface error must not be negative, got " + number(p.surface_error));
   check_range(p.threads >= 1, "threads must be at least 1");
@@ -268,8 +271,8 @@ std::vector<std::int32_t> labels_to_mesh(const Volume& volume, const LabelMeshPa
     labels.erase(std::unique(labels.begin(), labels.end()), labels.end());
     for (const std::int32_t label : labels)
       if (counts.count(label) == 0)
-        throw InputError("label " + std::to_string(label) + " is not in the volume (labels present: " +
-                             labels_present_text(volume) + ")",
+        throw InputError("label " + std::to_string(label) +
+                             " is not in the volume (labels present: " + labels_present_text(volume) + ")",
                          {name});
     if (labels.size() > 255) throw InputError("more than 255 labels selected", {name});
   }
@@ -375,7 +378,8 @@ Seeds make_seeds(const LabelBlock& b, const Components& c, const std::vector<boo
   const double max_spacing = std::max({b.spacing[0], b.spacing[1], b.spacing[2]});
   for (std::size_t k = 0; k < c.voxels.size(); ++k)
     if (!is_dropped[k])
-      seeds.points.push_back({local_of(b, c.deepest[k]), (std::sqrt(static_cast<double>(c.depth[k])) + 2) * max_spacing});
+      seeds.points.push_back(
+          {local_of(b, c.deepest[k]), (std::sqrt(static_cast<double>(c.depth[k])) + 2) * max_spacing});
   // Every cavity (component 0 is the outside), from its voxel farthest from the labels.
   Components cavities = find_components(b, /*of_background=*/true);
   if (cavities.voxels.size() > 1) {
@@ -463,6 +467,70 @@ detail::CgalQualityPlan quality_plan(const LabelMeshParams& params) {
 
 // --- stage: one try = CGAL's refinement, then our sliver removal ---
 
+// Interleaves the low 21 bits of x, y and z (a Morton code).
+std::uint64_t morton_code(std::uint32_t x, std::uint32_t y, std::uint32_t z) {
+  auto spread = [](std::uint64_t v) {
+    v &= 0x1fffff;
+    v = (v | v << 32) & 0x1f00000000ffffULL;
+    v = (v | v << 16) & 0x1f0000ff0000ffULL;
+    v = (v | v << 8) & 0x100f00f00f00f00fULL;
+    v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
+    v = (v | v << 2) & 0x1249249249249249ULL;
+    return v;
+  };
+  return spread(x) | spread(y) << 1 | spread(z) << 2;
+}
+
+// Renumbers the points along a Morton curve of the block and the tets by their first point, so
+// that neighbours in the mesh are neighbours in memory. CGAL numbers them in insertion order,
+// scattered over the whole block: on the whole frog (2.7M tets) the sliver removal's local
+// changes then spent most of their time waiting for memory, 10 times longer per tet than on one
+// tissue. Deterministic: ties keep the old order.
+void order_spatially(CgalMesh& m, const LabelBlock& b) {
+  const std::size_t n = m.points.size();
+  std::vector<std::uint64_t> code(n);
+  for (std::size_t v = 0; v < n; ++v) {
+    std::uint32_t q[3];
+    for (std::size_t a = 0; a < 3; ++a) {
+      // A cell of a quarter voxel: finer than the mesh, coarse enough for 21 bits on any block.
+      const double x = std::max(0.0, 4 * m.points[v][static_cast<int>(a)] / b.spacing[a]);
+      q[a] = static_cast<std::uint32_t>(std::min(x, 2097151.0));
+    }
+    code[v] = morton_code(q[0], q[1], q[2]);
+  }
+  std::vector<int> order(n);
+  for (std::size_t v = 0; v < n; ++v) order[v] = static_cast<int>(v);
+  std::stable_sort(order.begin(), order.end(), [&code](int l, int r) {
+    return code[static_cast<std::size_t>(l)] < code[static_cast<std::size_t>(r)];
+  });
+  std::vector<int> new_index(n);
+  std::vector<Vec3> points(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    new_index[static_cast<std::size_t>(order[k])] = static_cast<int>(k);
+    points[k] = m.points[static_cast<std::size_t>(order[k])];
+  }
+  m.points = std::move(points);
+  for (auto& t : m.tets)
+    for (int& v : t) v = new_index[static_cast<std::size_t>(v)];
+  for (auto& f : m.facets)
+    for (int& v : f) v = new_index[static_cast<std::size_t>(v)];
+  std::vector<int> tet_order(m.tets.size());
+  for (std::size_t t = 0; t < tet_order.size(); ++t) tet_order[t] = static_cast<int>(t);
+  auto first = [&m](int t) {
+    const auto& q = m.tets[static_cast<std::size_t>(t)];
+    return std::min({q[0], q[1], q[2], q[3]});
+  };
+  std::stable_sort(tet_order.begin(), tet_order.end(), [&first](int l, int r) { return first(l) < first(r); });
+  std::vector<std::array<int, 4>> tets(m.tets.size());
+  std::vector<int> subdomain(m.tets.size());
+  for (std::size_t k = 0; k < tets.size(); ++k) {
+    tets[k] = m.tets[static_cast<std::size_t>(tet_order[k])];
+    subdomain[k] = m.tet_subdomain[static_cast<std::size_t>(tet_order[k])];
+  }
+  m.tets = std::move(tets);
+  m.tet_subdomain = std::move(subdomain);
+}
+
 void improve_try(CgalMesh& m, MeshTry& mesh_try, const LabelBlock& b, const LabelMeshParams& params,
                  double facet_distance, double surface_error) {
   const auto removal_start = std::chrono::steady_clock::now();
@@ -479,6 +547,7 @@ void improve_try(CgalMesh& m, MeshTry& mesh_try, const LabelBlock& b, const Labe
   // protects no features): every vertex on one patch may slide on it. Creases left fixed kept
   // slivers on 1-2 voxel specks of the whole frog.
   removal.crease_angle = 180;
+  order_spatially(m, b);
   std::vector<BoundaryTriangle> boundary;
   mesh_try.sliver_removal = remove_slivers(m.points, m.tets, m.tet_subdomain, removal, &boundary);
   m.facets.clear();
@@ -489,7 +558,9 @@ void improve_try(CgalMesh& m, MeshTry& mesh_try, const LabelBlock& b, const Labe
     m.facet_inner.push_back(f.inner);
     m.facet_outer.push_back(f.outer);
   }
-  m.phases.push_back({"sliver_removal", seconds_since(removal_start)});
+  const double seconds = seconds_since(removal_start);
+  if (params.shape_passes > 0) m.phases.push_back({"shape", mesh_try.sliver_removal.shape_seconds});
+  m.phases.push_back({"sliver_removal", seconds - mesh_try.sliver_removal.shape_seconds});
 }
 
 struct BestTry {
@@ -552,7 +623,8 @@ void assemble(const BestTry& best, const Selection& s, LabelMeshResult& result) 
   mesh.tets = best.world.tets;
   mesh.n_tet_attributes = 1;
   mesh.tet_attributes.reserve(mesh.tets.size());
-  for (const int sub : best.mesh.tet_subdomain) mesh.tet_attributes.push_back(s.label_of[static_cast<std::size_t>(sub)]);
+  for (const int sub : best.mesh.tet_subdomain)
+    mesh.tet_attributes.push_back(s.label_of[static_cast<std::size_t>(sub)]);
   // Boundary: outward from the larger label of the two sides; faces into the mesh for TetGen's .face.
   SurfaceMesh& surface = result.boundary;
   std::vector<int> surface_index(mesh.points.size(), -1);
@@ -665,8 +737,10 @@ void summarise(const Selection& s, const Components& c, const std::vector<bool>&
     ++l.tets;
     const auto& q = mesh.tets[t];
     const Vec3 a = mesh.points[static_cast<std::size_t>(q[0])];
-    l.volume += dot(cross(mesh.points[static_cast<std::size_t>(q[1])] - a, mesh.points[static_cast<std::size_t>(q[2])] - a),
-                    mesh.points[static_cast<std::size_t>(q[3])] - a) / 6;
+    l.volume +=
+        dot(cross(mesh.points[static_cast<std::size_t>(q[1])] - a, mesh.points[static_cast<std::size_t>(q[2])] - a),
+            mesh.points[static_cast<std::size_t>(q[3])] - a) /
+        6;
   }
 }
 

@@ -6,11 +6,13 @@
 #include "libcore/tetmesh/sliver_removal.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 
 #include "libcore/geometry/triangle_angle.h"
+#include "libcore/util/seconds_since.h"
 
 namespace core {
 
@@ -58,8 +60,12 @@ class Improver {
  public:
   Improver(std::vector<Vec3>& points, std::vector<std::array<int, 4>>& tets, std::vector<int>& subdomain,
            const SliverRemovalOptions& options)
-      : points_(points), tets_(tets), subdomain_(subdomain), options_(options),
-        has_max_target_(options.max_target < 180), is_symmetric_(options.target + options.max_target == 180) {
+      : points_(points),
+        tets_(tets),
+        subdomain_(subdomain),
+        options_(options),
+        has_max_target_(options.max_target < 180),
+        is_symmetric_(options.target + options.max_target == 180) {
     alive_.assign(tets_.size(), 1);
     quality_.resize(tets_.size());
     vertex_tets_.resize(points_.size());
@@ -73,8 +79,13 @@ class Improver {
   SliverRemovalStats run() {
     SliverRemovalStats stats;
     measure(stats.min_before, stats.max_before, stats.below_before);
-    for (int pass = 0; pass < options_.shape_passes; ++pass)
+    const auto shape_start = std::chrono::steady_clock::now();
+    for (int pass = 0; pass < options_.shape_passes; ++pass) {
+      ++stats.shape_passes;
       if (smooth_shapes(stats) == 0) break;
+    }
+    stats.shape_seconds = seconds_since(shape_start);
+    const auto removal_start = std::chrono::steady_clock::now();
     for (int pass = 0; pass < options_.max_passes; ++pass) {
       std::vector<int> bad;
       for (std::size_t t = 0; t < tets_.size(); ++t)
@@ -106,6 +117,7 @@ class Improver {
     }
     compact();
     measure(stats.min_after, stats.max_after, stats.below_after);
+    stats.removal_seconds = seconds_since(removal_start);
     return stats;
   }
 
@@ -127,8 +139,8 @@ class Improver {
     // A boundary flip: these boundary triangles give way to the new ones (outward, outside = 0).
     std::vector<int> removed_faces;
     std::vector<std::array<int, 3>> added_faces;
-    std::array<int, 2> added_face_sides{0, 0};  // (larger, smaller) subdomain of the added faces
-    std::vector<int> added_subdomain;          // per added tet
+    std::array<int, 2> added_face_sides{0, 0};   // (larger, smaller) subdomain of the added faces
+    std::vector<int> added_subdomain;            // per added tet
     std::array<int, 4> touched{-1, -1, -1, -1};  // vertices whose boundary fan changes
   };
 
@@ -136,7 +148,10 @@ class Improver {
   // SliverRemovalOptions::max_target); -1 when it is inverted or flat.
   double quality(const std::array<int, 4>& t, int moved = -1, const Vec3& at = {}) const {
     Vec3 p[4];
-    for (int i = 0; i < 4; ++i) p[i] = t[static_cast<std::size_t>(i)] == moved ? at : points_[static_cast<std::size_t>(t[static_cast<std::size_t>(i)])];
+    for (int i = 0; i < 4; ++i)
+      p[i] = t[static_cast<std::size_t>(i)] == moved
+                 ? at
+                 : points_[static_cast<std::size_t>(t[static_cast<std::size_t>(i)])];
     if (!has_max_target_) return min_dihedral_angle(p[0], p[1], p[2], p[3]);
     if (is_symmetric_) {
       // min(smallest angle, 180 - largest) = acos of the largest |cosine|: one acos.
@@ -183,9 +198,8 @@ class Improver {
         std::sort(key.begin(), key.end());
         uses.push_back({key, static_cast<int>(t), f});
       }
-    std::sort(uses.begin(), uses.end(), [](const FaceUse& a, const FaceUse& b) {
-      return a.key != b.key ? a.key < b.key : a.tet < b.tet;
-    });
+    std::sort(uses.begin(), uses.end(),
+              [](const FaceUse& a, const FaceUse& b) { return a.key != b.key ? a.key < b.key : a.tet < b.tet; });
     kind_.assign(points_.size(), Kind::free);
     patch_.assign(points_.size(), {-1, -1});
     vertex_faces_.resize(points_.size());
@@ -209,15 +223,19 @@ class Improver {
             i = j;
             continue;  // inside a subdomain
           }
-          if (s1 > hi) lo = hi, hi = s1, from = i + 1;
-          else lo = s1;
+          if (s1 > hi)
+            lo = hi, hi = s1, from = i + 1;
+          else
+            lo = s1;
         }
         const std::array<int, 3> tri = oriented(uses[from].tet, uses[from].face);
         add_face(tri, hi, lo);
         for (const int v : tri) {
           auto& p = patch_[static_cast<std::size_t>(v)];
-          if (p[0] < 0) p = {hi, lo};
-          else if (p[0] != hi || p[1] != lo) kind_[static_cast<std::size_t>(v)] = Kind::fixed;
+          if (p[0] < 0)
+            p = {hi, lo};
+          else if (p[0] != hi || p[1] != lo)
+            kind_[static_cast<std::size_t>(v)] = Kind::fixed;
         }
       }
       i = j;
@@ -242,8 +260,9 @@ class Improver {
     faces_.push_back(tri);
     face_sides_.push_back({hi, lo});
     face_alive_.push_back(1);
-    face_normal_.push_back(unit(cross(points_[static_cast<std::size_t>(tri[1])] - points_[static_cast<std::size_t>(tri[0])],
-                                      points_[static_cast<std::size_t>(tri[2])] - points_[static_cast<std::size_t>(tri[0])])));
+    face_normal_.push_back(
+        unit(cross(points_[static_cast<std::size_t>(tri[1])] - points_[static_cast<std::size_t>(tri[0])],
+                   points_[static_cast<std::size_t>(tri[2])] - points_[static_cast<std::size_t>(tri[0])])));
     for (const int v : tri) vertex_faces_[static_cast<std::size_t>(v)].push_back(face);
   }
 
@@ -268,7 +287,8 @@ class Improver {
     const auto& faces = vertex_faces_[static_cast<std::size_t>(v)];
     for (std::size_t i = 0; i < faces.size(); ++i)
       for (std::size_t j = i + 1; j < faces.size(); ++j)
-        if (dot(face_normal_[static_cast<std::size_t>(faces[i])], face_normal_[static_cast<std::size_t>(faces[j])]) < bound)
+        if (dot(face_normal_[static_cast<std::size_t>(faces[i])], face_normal_[static_cast<std::size_t>(faces[j])]) <
+            bound)
           return false;
     return true;
   }
@@ -304,7 +324,8 @@ class Improver {
     // best (a deletion leaves none: its smallest angle counts as infinite); first found on ties.
     const std::array<int, 4> q = tets_[static_cast<std::size_t>(t)];
     for (const auto& e : kEdge) {
-      Change c = plan_edge_removal(q[static_cast<std::size_t>(e[0])], q[static_cast<std::size_t>(e[1])], t, is_interior_only);
+      Change c =
+          plan_edge_removal(q[static_cast<std::size_t>(e[0])], q[static_cast<std::size_t>(e[1])], t, is_interior_only);
       if (c.new_min > c.old_min + kMinGain && c.new_min > best.new_min) best = std::move(c), best_is_edge = true;
     }
     for (int f = 0; f < 4; ++f) {
@@ -313,8 +334,10 @@ class Improver {
     }
     if (best.removed.empty()) return false;
     apply(best);
-    if (best.added_faces.empty()) ++(best_is_edge ? stats.edge_removals : stats.face_flips);
-    else ++(best.added_face_sides[1] == 0 ? stats.boundary_flips : stats.interface_flips);
+    if (best.added_faces.empty())
+      ++(best_is_edge ? stats.edge_removals : stats.face_flips);
+    else
+      ++(best.added_face_sides[1] == 0 ? stats.boundary_flips : stats.interface_flips);
     return true;
   }
 
@@ -418,7 +441,8 @@ class Improver {
     // Triangle (i, k, j) of the ring, i < k < j, turns as the ring does: (i, j, k, a) and
     // (i, k, j, b) are positive.
     auto triangle_quality = [&](int i, int k, int j) {
-      const int ri = ring[static_cast<std::size_t>(i)], rk = ring[static_cast<std::size_t>(k)], rj = ring[static_cast<std::size_t>(j)];
+      const int ri = ring[static_cast<std::size_t>(i)], rk = ring[static_cast<std::size_t>(k)],
+                rj = ring[static_cast<std::size_t>(j)];
       return std::min(quality({ri, rj, rk, a}), quality({ri, rk, rj, b}));
     };
     const auto at = [n](int i, int j) { return static_cast<std::size_t>(i * n + j); };
@@ -444,7 +468,8 @@ class Improver {
       chains.pop_back();
       if (j - i < 2) continue;
       const int k = choice[at(i, j)];
-      const int ri = ring[static_cast<std::size_t>(i)], rk = ring[static_cast<std::size_t>(k)], rj = ring[static_cast<std::size_t>(j)];
+      const int ri = ring[static_cast<std::size_t>(i)], rk = ring[static_cast<std::size_t>(k)],
+                rj = ring[static_cast<std::size_t>(j)];
       c.added.push_back({ri, rj, rk, a});
       c.added.push_back({ri, rk, rj, b});
       c.added_subdomain.push_back(s);
@@ -461,7 +486,9 @@ class Improver {
   // The union of the tets is the same; only the interface moves, within the surface distance.
   Change plan_interface_flip(int a, int b, std::vector<int> ring, Change c) const {
     const int m = static_cast<int>(ring.size());
-    auto sub = [&](int i) { return subdomain_[static_cast<std::size_t>(c.removed[static_cast<std::size_t>((i % m + m) % m)])]; };
+    auto sub = [&](int i) {
+      return subdomain_[static_cast<std::size_t>(c.removed[static_cast<std::size_t>((i % m + m) % m)])];
+    };
     std::vector<int> changes;
     for (int i = 0; i < m; ++i)
       if (sub(i) != sub(i - 1)) changes.push_back(i);
@@ -482,7 +509,8 @@ class Improver {
   double volume(const std::array<int, 4>& q) const {
     const Vec3 p0 = points_[static_cast<std::size_t>(q[0])];
     return dot(cross(points_[static_cast<std::size_t>(q[1])] - p0, points_[static_cast<std::size_t>(q[2])] - p0),
-               points_[static_cast<std::size_t>(q[3])] - p0) / 6;
+               points_[static_cast<std::size_t>(q[3])] - p0) /
+           6;
   }
 
   // The boundary side of removing an edge (a, b) of the boundary or of an interface: the part of its
@@ -510,7 +538,8 @@ class Improver {
         if (face_sides_[static_cast<std::size_t>(f)] != std::array<int, 2>{hi, lo}) return false;
         c.removed_faces.push_back(f);
         const auto& corners = faces_[static_cast<std::size_t>(f)];
-        old_smallest = std::min(old_smallest, smallest_triangle_angle(point(corners[0]), point(corners[1]), point(corners[2])));
+        old_smallest =
+            std::min(old_smallest, smallest_triangle_angle(point(corners[0]), point(corners[1]), point(corners[2])));
       }
     }
     if (c.removed_faces.size() != 2) return false;
@@ -611,7 +640,8 @@ class Improver {
     for (const auto& e : kEdge) {
       const int a = q[static_cast<std::size_t>(e[0])], b = q[static_cast<std::size_t>(e[1])];
       bool on_patch = false;  // an edge of a boundary or interface triangle
-      for (const int f : vertex_faces_[static_cast<std::size_t>(a)]) on_patch = on_patch || has3(faces_[static_cast<std::size_t>(f)], b);
+      for (const int f : vertex_faces_[static_cast<std::size_t>(a)])
+        on_patch = on_patch || has3(faces_[static_cast<std::size_t>(f)], b);
       if (on_patch) continue;
       std::vector<int> around;
       for (const int u : vertex_tets_[static_cast<std::size_t>(a)])
@@ -626,7 +656,8 @@ class Improver {
                 p2 = q[static_cast<std::size_t>(kFace[f][2])];
       std::vector<int> around{t};
       for (const int u : vertex_tets_[static_cast<std::size_t>(p0)])
-        if (u != t && has(tets_[static_cast<std::size_t>(u)], p1) && has(tets_[static_cast<std::size_t>(u)], p2)) around.push_back(u);
+        if (u != t && has(tets_[static_cast<std::size_t>(u)], p1) && has(tets_[static_cast<std::size_t>(u)], p2))
+          around.push_back(u);
       if (around.size() == 2 && same_subdomain(around) &&
           try_insertion((1.0 / 3) * (point(p0) + point(p1) + point(p2)), around, {p0, p1, p2}, s)) {
         ++stats.vertex_insertions;
@@ -665,7 +696,8 @@ class Improver {
     SliverRemovalStats scratch;
     smooth_vertex(m, scratch);
     double new_min = kInfinity;
-    for (const int u : vertex_tets_[static_cast<std::size_t>(m)]) new_min = std::min(new_min, quality_[static_cast<std::size_t>(u)]);
+    for (const int u : vertex_tets_[static_cast<std::size_t>(m)])
+      new_min = std::min(new_min, quality_[static_cast<std::size_t>(u)]);
     if (new_min > old_min + kMinGain) return true;
     // Undone: the new tets and the vertex were the last ones added.
     for (std::size_t n = first_new; n < tets_.size(); ++n)
@@ -729,7 +761,8 @@ class Improver {
       centroid = (1 / static_cast<double>(neighbours)) * centroid;
       const Vec3 odt = (1 / weight) * sum;
       const double floor = std::min(old_min, options_.target);
-      for (const auto& [goal, step] : {std::pair<Vec3, double>{odt, 1.0}, {odt, 0.5}, {centroid, 1.0}, {centroid, 0.5}}) {
+      for (const auto& [goal, step] :
+           {std::pair<Vec3, double>{odt, 1.0}, {odt, 0.5}, {centroid, 1.0}, {centroid, 0.5}}) {
         Vec3 y = x + step * (goal - x);
         if (kind == Kind::sliding) {
           const Vec3 normal = vertex_normal(vi, x);
@@ -751,17 +784,21 @@ class Improver {
       }
     }
     // Then the interior flips (edge removals, 2-3 flips) of the tets still below kShapeFlipBelow,
-    // worst first: smoothing alone cannot leave the connectivity CGAL made.
+    // worst first: smoothing alone cannot leave the connectivity CGAL made. After the first pass
+    // only the tets below the target: of those above it, under 2% flip in a later pass (the frog's
+    // blood: 12,656 of 61,609 in the first, 2,292 of 46,097 in the second, fewer after), and
+    // trying them all again took two thirds of the shape smoothing's time, for 0.001 of mean alpha.
+    const double flip_below = stats.shape_passes <= 1 ? kShapeFlipBelow : std::min(kShapeFlipBelow, options_.target);
     std::vector<int> poor;
     for (std::size_t t = 0; t < tets_.size(); ++t)
-      if (alive_[t] && quality_[t] < kShapeFlipBelow) poor.push_back(static_cast<int>(t));
+      if (alive_[t] && quality_[t] < flip_below) poor.push_back(static_cast<int>(t));
     std::sort(poor.begin(), poor.end(), [this](int a, int b) {
       return quality_[static_cast<std::size_t>(a)] != quality_[static_cast<std::size_t>(b)]
                  ? quality_[static_cast<std::size_t>(a)] < quality_[static_cast<std::size_t>(b)]
                  : a < b;
     });
     for (const int t : poor)
-      if (alive_[static_cast<std::size_t>(t)] && quality_[static_cast<std::size_t>(t)] < kShapeFlipBelow &&
+      if (alive_[static_cast<std::size_t>(t)] && quality_[static_cast<std::size_t>(t)] < flip_below &&
           improve_topology(t, stats, /*is_interior_only=*/true))
         ++moves;
     stats.shape_moves += moves;
@@ -775,10 +812,11 @@ class Improver {
     const Vec3 u = p[1] - p[0], w = p[2] - p[0], z = p[3] - p[0];
     const double six_volume = dot(cross(u, w), z);
     if (!(six_volume > 0)) return 0;
-    const double area = norm(cross(p[1] - p[3], p[2] - p[3])) + norm(cross(w, z)) + norm(cross(u, z)) + norm(cross(u, w));
+    const double area =
+        norm(cross(p[1] - p[3], p[2] - p[3])) + norm(cross(w, z)) + norm(cross(u, z)) + norm(cross(u, w));
     // Circumcentre relative to p[0]: (|u|^2 (w x z) + |w|^2 (z x u) + |z|^2 (u x w)) / (2 * 6V).
-    const Vec3 c = (1 / (2 * six_volume)) * (squared_norm(u) * cross(w, z) + squared_norm(w) * cross(z, u) +
-                                             squared_norm(z) * cross(u, w));
+    const Vec3 c = (1 / (2 * six_volume)) *
+                   (squared_norm(u) * cross(w, z) + squared_norm(w) * cross(z, u) + squared_norm(z) * cross(u, w));
     const double r_in = six_volume / area;  // 3V / (sum of face areas), the face areas being half the norms
     return 3 * r_in / norm(c);
   }
@@ -788,8 +826,8 @@ class Improver {
     const Vec3 u = point(q[1]) - p0, w = point(q[2]) - p0, z = point(q[3]) - p0;
     const double six_volume = dot(cross(u, w), z);
     if (!(six_volume > 0)) return false;
-    out = p0 + (1 / (2 * six_volume)) * (squared_norm(u) * cross(w, z) + squared_norm(w) * cross(z, u) +
-                                         squared_norm(z) * cross(u, w));
+    out = p0 + (1 / (2 * six_volume)) *
+                   (squared_norm(u) * cross(w, z) + squared_norm(w) * cross(z, u) + squared_norm(z) * cross(u, w));
     return true;
   }
 
@@ -810,7 +848,8 @@ class Improver {
       const std::array<Vec3, 3> p = face_corners(f, v, x);
       if (smallest_triangle_angle(p[0], p[1], p[2]) < facet_floor_[static_cast<std::size_t>(v)]) return -1;
       // Far turns of the surface would show in the boundary's normals: 45 degrees at most.
-      if (dot(unit(cross(p[1] - p[0], p[2] - p[0])), face_normal_[static_cast<std::size_t>(f)]) < std::sqrt(0.5)) return -1;
+      if (dot(unit(cross(p[1] - p[0], p[2] - p[0])), face_normal_[static_cast<std::size_t>(f)]) < std::sqrt(0.5))
+        return -1;
     }
     return smallest;
   }
@@ -842,9 +881,12 @@ class Improver {
     while (norm(outside - inside) > options_.projection_tolerance) {
       const Vec3 middle = 0.5 * (inside + outside);
       const int s = options_.subdomain_at(middle);
-      if (s == hi) inside = middle;
-      else if (s == lo) outside = middle;
-      else return false;  // a third subdomain in between
+      if (s == hi)
+        inside = middle;
+      else if (s == lo)
+        outside = middle;
+      else
+        return false;  // a third subdomain in between
     }
     out = 0.5 * (inside + outside);
     return true;
@@ -952,13 +994,13 @@ class Improver {
   std::vector<double> quality_;
   std::vector<std::vector<int>> vertex_tets_;
   std::vector<Kind> kind_;
-  std::vector<std::array<int, 2>> patch_;  // sliding vertices: (larger, smaller) subdomain of their patch
-  std::vector<std::array<int, 3>> faces_;  // boundary and interface triangles, out of the larger subdomain
+  std::vector<std::array<int, 2>> patch_;       // sliding vertices: (larger, smaller) subdomain of their patch
+  std::vector<std::array<int, 3>> faces_;       // boundary and interface triangles, out of the larger subdomain
   std::vector<std::array<int, 2>> face_sides_;  // (larger, smaller) subdomain
   std::vector<std::uint8_t> face_alive_;
-  std::vector<Vec3> face_normal_;          // their unit normals before any move
+  std::vector<Vec3> face_normal_;  // their unit normals before any move
   std::vector<std::vector<int>> vertex_faces_;
-  std::vector<double> facet_floor_;        // smallest angle a vertex's triangles may get, degrees
+  std::vector<double> facet_floor_;  // smallest angle a vertex's triangles may get, degrees
 };
 
 }  // namespace

@@ -70,15 +70,18 @@ struct BoundaryTriangle {
 };
 
 struct SliverRemovalStats {
-  double min_before = 0, min_after = 0;     //!< smallest dihedral angle, degrees
-  double max_before = 0, max_after = 0;     //!< largest dihedral angle, degrees
+  double min_before = 0, min_after = 0;           //!< smallest dihedral angle, degrees
+  double max_before = 0, max_after = 0;           //!< largest dihedral angle, degrees
   std::size_t below_before = 0, below_after = 0;  //!< tets outside [target, max_target]
   std::size_t edge_removals = 0, face_flips = 0, vertex_moves = 0, surface_vertex_moves = 0;
-  std::size_t boundary_flips = 0;   //!< edge removals on the outer boundary (they change its triangles)
-  std::size_t interface_flips = 0;  //!< edge removals on an interface (it moves, the tets' union stays)
-  std::size_t shape_moves = 0;  //!< moves of the shape smoothing
+  std::size_t boundary_flips = 0;     //!< edge removals on the outer boundary (they change its triangles)
+  std::size_t interface_flips = 0;    //!< edge removals on an interface (it moves, the tets' union stays)
+  std::size_t shape_moves = 0;        //!< moves of the shape smoothing
   std::size_t vertex_insertions = 0;  //!< new vertices in the middle of interior edges or faces, smoothed
   int passes = 0;
+  int shape_passes = 0;        //!< shape smoothing passes run
+  double shape_seconds = 0;    //!< of the shape smoothing
+  double removal_seconds = 0;  //!< of the sliver removal after it
 };
 
 //! Smallest dihedral angle of tet (a, b, c, d), degrees; -1 when it is not positively oriented (d on

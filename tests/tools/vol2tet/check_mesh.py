@@ -121,14 +121,30 @@ def main():
             faces[tuple(sorted(face))].append((t, opposite))
 
     vertices, triangles = read_ply(base + ".surf.ply")
-    # surface vertices are a subset of the mesh points (as floats): match them by position
+    # surface vertices are a subset of the mesh points (as 32-bit floats): match them by position,
+    # on a 0.001 grid and its neighbouring cells (a float and its double may round to either side)
     index_of = {}
     for n, q in enumerate(points):
-        index_of[tuple(round(x, 3) for x in q)] = n
+        index_of[tuple(round(x * 1000) for x in q)] = n
+
+    def point_index(v):
+        key = tuple(round(float(x) * 1000) for x in vertices[v])
+        best, best_distance = None, 1e-3
+        for di in (-1, 0, 1):
+            for dj in (-1, 0, 1):
+                for dk in (-1, 0, 1):
+                    n = index_of.get((key[0] + di, key[1] + dj, key[2] + dk))
+                    if n is not None:
+                        distance = max(abs(points[n][a] - float(vertices[v][a])) for a in range(3))
+                        if distance < best_distance:
+                            best, best_distance = n, distance
+        if best is None:
+            raise SystemExit("check_mesh: surface vertex %d at %s is not a mesh point" % (v, vertices[v]))
+        return best
     surface = Counter()
     outward = True
     for (a, b, c), r, r2 in triangles:
-        ids = tuple(index_of[tuple(round(float(x), 3) for x in vertices[v])] for v in (a, b, c))
+        ids = tuple(point_index(v) for v in (a, b, c))
         key = tuple(sorted(ids))
         surface[(key, r, r2)] += 1
         owners = faces.get(key, [])

@@ -37,6 +37,7 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <set>
@@ -49,10 +50,8 @@
 
 #include "libcore/errors.h"
 #include "libcore/io/log.h"
-
-#if defined(__linux__)
-#include <sys/mman.h>
-#endif
+#include "libcore/volume/dense_block.h"
+#include "libcore/volume/volume_builder.h"
 
 namespace formats {
 namespace {
@@ -940,40 +939,62 @@ std::int64_t stored_at(const char* data, std::size_t bit_origin, std::size_t i, 
   }
 }
 
-//! Decodes files and writes their frames into the volume.
+//! Decodes files and writes their frames, one slice at a time. The last decoded file is kept, so the
+//! frames of a multi-frame file cost one decoding; memory is one decoded file.
 class Decoder {
  public:
-  Decoder(core::DenseVolume& volume, const Layout& layout) : volume_(volume), layout_(layout) {}
+  Decoder(const std::vector<Header>& headers, const std::vector<Frame>& frames) : headers_(headers), frames_(frames) {}
 
-  //! Frames [first, first + count) of `frames` belong to file `h`.
-  void decode(const Header& h, const std::vector<Frame>& frames, std::size_t first, std::size_t count) {
-    check_not_truncated(h);
-    // PixmapReader, not ImageReader: the geometry is ours, and ImageReader's own (ImageHelper)
-    // asserts and aborts on some valid files (an RT dose without NumberOfFrames).
-    gdcm::PixmapReader reader;
-    reader.SetFileName(h.path.c_str());
-    bool is_read = false;
-    try {
-      is_read = reader.Read();
-    } catch (const std::exception&) {
-      // GDCM's message could quote a value: the file is named instead.
+  //! Frame `f` as scanner values into `out` (Rows x Columns floats).
+  void write_image(std::size_t f, float* out) {
+    const Frame& frame = frames_[f];
+    const char* data = load(frame.file);
+    const std::size_t n = frame_pixels(frame);
+    const StoredBits& b = bits_;
+    const Rescale r{frame.slope, frame.intercept};
+    const std::size_t offset = frame.number * n * (b.allocated / 8);
+    switch (b.allocated) {
+      case 8:
+        convert<std::uint8_t>(data + offset, n, b, r, out);
+        break;
+      case 16:
+        convert<std::uint16_t>(data + offset, n, b, r, out);
+        break;
+      case 32:
+        convert<std::uint32_t>(data + offset, n, b, r, out);
+        break;
+      default:
+        for (std::size_t i = 0; i < n; ++i)
+          out[i] =
+              static_cast<float>(static_cast<double>(stored_at(data, frame.number * n, i, b)) * r.slope + r.intercept);
     }
-    if (!is_read) throw core::InputError("GDCM cannot read this DICOM image", {h.path});
-    const gdcm::Pixmap& image = reader.GetPixmap();
-    check_image(h, image);
-    const char* data = pixels(h, image);
-    const StoredBits bits = stored_bits(h, image.GetPixelFormat());
-    const std::size_t frame_pixels = std::size_t{h.rows} * h.columns;
-    for (std::size_t f = first; f < first + count; ++f) {
-      const int k = layout_.slice[f];
-      if (k < 0) continue;
-      const std::size_t slice_origin = static_cast<std::size_t>(k) * frame_pixels;
-      const Frame& frame = frames[f];
-      if (volume_.kind == core::VolumeKind::labels) {
-        write_labels(h, data, frame, bits, frame_pixels, volume_.labels.data() + slice_origin);
-      } else {
-        write_image(data, frame, bits, frame_pixels, volume_.image.data() + slice_origin);
+  }
+
+  //! SEG frame `f` into `out` (Rows x Columns labels, added to what is there): BINARY (1 bit) and
+  //! FRACTIONAL (above half of MaximumFractionalValue) mark their segment's voxels; LABELMAP values are
+  //! labels. Where segments overlap the higher number wins.
+  void write_labels(std::size_t f, std::int32_t* out) {
+    const Frame& frame = frames_[f];
+    const Header& h = headers_[frame.file];
+    const char* data = load(frame.file);
+    const std::size_t n = frame_pixels(frame);
+    const StoredBits& b = bits_;
+    const std::size_t offset = b.allocated == 1 ? 0 : frame.number * n * (b.allocated / 8);
+    const std::size_t bit_origin = b.allocated == 1 ? frame.number * n : 0;
+    const bool is_labelmap = h.segmentation_type == "LABELMAP";
+    const bool is_fractional = h.segmentation_type == "FRACTIONAL";
+    const std::int32_t segment = frame.segment > 0 ? frame.segment : 1;
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::int64_t v = stored_at(data + offset, bit_origin, i, b);
+      std::int32_t label = 0;
+      if (is_labelmap) {
+        label = static_cast<std::int32_t>(v);
+      } else if (is_fractional ? 2.0 * static_cast<double>(v) > h.max_fractional : v != 0) {
+        label = segment;
       }
+      if (label == 0) continue;
+      if (out[i] != 0 && out[i] != label) ++overlaps_;
+      out[i] = std::max(out[i], label);
     }
   }
 
@@ -1051,82 +1072,45 @@ class Decoder {
     return b;
   }
 
-  void write_image(const char* data, const Frame& frame, const StoredBits& b, std::size_t n, float* out) const {
-    const Rescale r{frame.slope, frame.intercept};
-    const std::size_t offset = frame.number * n * (b.allocated / 8);
-    switch (b.allocated) {
-      case 8: convert<std::uint8_t>(data + offset, n, b, r, out); break;
-      case 16: convert<std::uint16_t>(data + offset, n, b, r, out); break;
-      case 32: convert<std::uint32_t>(data + offset, n, b, r, out); break;
-      default:
-        for (std::size_t i = 0; i < n; ++i)
-          out[i] = static_cast<float>(static_cast<double>(stored_at(data, frame.number * n, i, b)) * r.slope + r.intercept);
-    }
+  std::size_t frame_pixels(const Frame& frame) const {
+    return std::size_t{headers_[frame.file].rows} * headers_[frame.file].columns;
   }
 
-  //! SEG frames: BINARY (1 bit) and FRACTIONAL (above half of MaximumFractionalValue) mark their
-  //! segment's voxels; LABELMAP values are labels. Where segments overlap the higher number wins.
-  void write_labels(const Header& h, const char* data, const Frame& frame, const StoredBits& b, std::size_t n,
-                    std::int32_t* out) {
-    const std::size_t offset = b.allocated == 1 ? 0 : frame.number * n * (b.allocated / 8);
-    const std::size_t bit_origin = b.allocated == 1 ? frame.number * n : 0;
-    const bool is_labelmap = h.segmentation_type == "LABELMAP";
-    const bool is_fractional = h.segmentation_type == "FRACTIONAL";
-    const std::int32_t segment = frame.segment > 0 ? frame.segment : 1;
-    for (std::size_t i = 0; i < n; ++i) {
-      const std::int64_t v = stored_at(data + offset, bit_origin, i, b);
-      std::int32_t label = 0;
-      if (is_labelmap) {
-        label = static_cast<std::int32_t>(v);
-      } else if (is_fractional ? 2.0 * static_cast<double>(v) > h.max_fractional : v != 0) {
-        label = segment;
-      }
-      if (label == 0) continue;
-      if (out[i] != 0 && out[i] != label) ++overlaps_;
-      out[i] = std::max(out[i], label);
+  //! The decoded pixels of file `file`, decoding it unless it is the last one decoded.
+  const char* load(std::size_t file) {
+    if (reader_ && file == current_) return data_;
+    const Header& h = headers_[file];
+    check_not_truncated(h);
+    reader_.reset();
+    // PixmapReader, not ImageReader: the geometry is ours, and ImageReader's own (ImageHelper)
+    // asserts and aborts on some valid files (an RT dose without NumberOfFrames).
+    auto reader = std::make_unique<gdcm::PixmapReader>();
+    reader->SetFileName(h.path.c_str());
+    bool is_read = false;
+    try {
+      is_read = reader->Read();
+    } catch (const std::exception&) {
+      // GDCM's message could quote a value: the file is named instead.
     }
+    if (!is_read) throw core::InputError("GDCM cannot read this DICOM image", {h.path});
+    const gdcm::Pixmap& image = reader->GetPixmap();
+    check_image(h, image);
+    data_ = pixels(h, image);
+    bits_ = stored_bits(h, image.GetPixelFormat());
+    reader_ = std::move(reader);
+    current_ = file;
+    return data_;
   }
 
-  core::DenseVolume& volume_;
-  const Layout& layout_;
+  const std::vector<Header>& headers_;
+  const std::vector<Frame>& frames_;
+  std::unique_ptr<gdcm::PixmapReader> reader_;  // the last decoded file
+  std::size_t current_ = 0;
+  const char* data_ = nullptr;
+  StoredBits bits_;
   std::vector<char> scratch_;
   std::size_t overlaps_ = 0;
 };
-
-//! Sizes `values` to n zeros. Zeroing a large volume one 4 KiB page fault at a time took most of
-//! the reading time on a virtual machine (1 to 3 s for a 400 MiB volume), so Linux is asked, before
-//! the first touch, for transparent huge pages (512 times fewer faults) and to populate the range
-//! in one call. Both are hints: when refused, reading is only slower.
-template <class T>
-void allocate(std::vector<T>& values, std::size_t n) {
-  values.reserve(n);  // allocated (mmap) but not yet touched
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-  const std::size_t bytes = n * sizeof(T);
-  const std::uintptr_t huge = std::uintptr_t{2} << 20, page = 4096;
-  if (bytes >= 16 * huge) {
-    const std::uintptr_t begin = reinterpret_cast<std::uintptr_t>(values.data()), end = begin + bytes;
-    const std::uintptr_t first = (begin + huge - 1) & ~(huge - 1), last = end & ~(huge - 1);
-    if (last > first) madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
-#if defined(MADV_POPULATE_WRITE)
-    const std::uintptr_t from = begin & ~(page - 1), to = end & ~(page - 1);
-    if (to > from) madvise(reinterpret_cast<void*>(from), to - from, MADV_POPULATE_WRITE);
-#endif
-  }
-#endif
-  values.resize(n);
-}
-
-//! Missing image slices get the lowest value of the series (air, background), so that every
-//! acquired slice keeps its true position; label slices stay 0.
-void fill_missing(core::DenseVolume& volume, const Layout& layout) {
-  if (layout.missing == 0 || volume.kind != core::VolumeKind::image) return;
-  const std::size_t n = std::size_t(volume.geometry.size[0]) * volume.geometry.size[1];
-  float lowest = std::numeric_limits<float>::max();
-  for (std::size_t k = 0; k < layout.is_covered.size(); ++k)
-    if (layout.is_covered[k]) lowest = std::min(lowest, *std::min_element(volume.image.begin() + k * n, volume.image.begin() + (k + 1) * n));
-  for (std::size_t k = 0; k < layout.is_covered.size(); ++k)
-    if (!layout.is_covered[k]) std::fill(volume.image.begin() + k * n, volume.image.begin() + (k + 1) * n, lowest);
-}
 
 // ---------------------------------------------------------------------------------------------
 // Metadata
@@ -1346,7 +1330,7 @@ DicomScan scan_dicom(const std::vector<std::string>& inputs) {
   return scan;
 }
 
-core::DenseVolume read_dicom_series(const DicomScan& scan, int index, const DicomReadOptions& options) {
+core::Volume read_dicom_volume(const DicomScan& scan, int index, const DicomReadOptions& options) {
   silence_gdcm();
   if (index < 1 || index > static_cast<int>(scan.files.size()) || scan.files[index - 1].empty())
     throw core::InputError("no series " + std::to_string(index) + " (" + std::to_string(scan.files.size()) + " found)");
@@ -1354,35 +1338,70 @@ core::DenseVolume read_dicom_series(const DicomScan& scan, int index, const Dico
   for (const std::string& path : scan.files[index - 1]) headers.push_back(require_header(path));
   check_headers(headers);
   std::vector<Frame> frames;
-  std::vector<std::size_t> first_frame;
-  for (std::size_t i = 0; i < headers.size(); ++i) {
-    first_frame.push_back(frames.size());
+  for (std::size_t i = 0; i < headers.size(); ++i)
     for (Frame f : headers[i].frames) {
       f.file = i;
       frames.push_back(f);
     }
-  }
   const bool is_seg = is_segmentation(headers.front());
   const Layout layout = lay_out(headers, frames, is_seg);
   report(layout, options.is_strict);
   check_size(layout.geometry, options.max_voxels, headers.front().path);
+  std::map<std::string, std::string> metadata = metadata_of(headers, layout, options);
 
-  core::DenseVolume volume;
-  volume.geometry = layout.geometry;
-  volume.kind = is_seg ? core::VolumeKind::labels : core::VolumeKind::image;
-  if (is_seg) {
-    allocate(volume.labels, volume.geometry.voxel_count());
-  } else {
-    allocate(volume.image, volume.geometry.voxel_count());
+  // Slice by slice in k order, a slab at a time: the frames of each slice (a segmentation's
+  // segments may share one), each file decoded once when its frames are consecutive.
+  const core::GridGeometry& g = layout.geometry;
+  std::vector<std::vector<std::size_t>> frames_of(static_cast<std::size_t>(g.size[2]));
+  for (std::size_t f = 0; f < frames.size(); ++f)
+    if (layout.slice[f] >= 0) frames_of[static_cast<std::size_t>(layout.slice[f])].push_back(f);
+  core::VolumeBuilder builder(g, is_seg ? core::VolumeKind::labels : core::VolumeKind::image);
+  Decoder decoder(headers, frames);
+  const std::size_t plane = static_cast<std::size_t>(g.size[0]) * static_cast<std::size_t>(g.size[1]);
+  core::BlockValues<float> image;
+  core::BlockValues<std::int32_t> labels;
+  float lowest = std::numeric_limits<float>::max();  // over the slices read: what missing ones get
+  for (int k0 = 0; k0 < g.size[2]; k0 += core::VolumeBuilder::slab_depth) {
+    const int depth = std::min(core::VolumeBuilder::slab_depth, g.size[2] - k0);
+    const std::size_t n = plane * static_cast<std::size_t>(depth);
+    if (is_seg) {
+      labels.assign(n, 0);
+    } else {
+      image.assign(n, 0.0f);
+    }
+    for (int k = k0; k < k0 + depth; ++k) {
+      const std::size_t at = static_cast<std::size_t>(k - k0) * plane;
+      for (std::size_t f : frames_of[static_cast<std::size_t>(k)]) {
+        if (is_seg) {
+          decoder.write_labels(f, labels.data() + at);
+        } else {
+          decoder.write_image(f, image.data() + at);
+        }
+      }
+      if (!is_seg && layout.is_covered[static_cast<std::size_t>(k)])
+        lowest = std::min(lowest, *std::min_element(image.begin() + static_cast<std::ptrdiff_t>(at),
+                                                    image.begin() + static_cast<std::ptrdiff_t>(at + plane)));
+    }
+    if (is_seg) {
+      builder.add_slab(k0, depth, labels.data());
+    } else {
+      builder.add_slab(k0, depth, image.data());
+    }
   }
-  Decoder decoder(volume, layout);
-  for (std::size_t i = 0; i < headers.size(); ++i) decoder.decode(headers[i], frames, first_frame[i], headers[i].frames.size());
   if (decoder.overlaps() > 0)
-    core::log::warn(std::to_string(decoder.overlaps()) + " voxels belong to several segments: the highest segment number kept (" +
-                    headers.front().path + ")");
-  fill_missing(volume, layout);
-  volume.metadata = metadata_of(headers, layout, options);
-  return volume;
+    core::log::warn(std::to_string(decoder.overlaps()) +
+                    " voxels belong to several segments: the highest segment number kept (" + headers.front().path +
+                    ")");
+  // Missing image slices get the lowest value of the series (air, background), so that every acquired
+  // slice keeps its true position; label slices stay 0.
+  if (!is_seg && layout.missing > 0)
+    for (int k = 0; k < g.size[2]; ++k)
+      if (!layout.is_covered[static_cast<std::size_t>(k)]) builder.fill_slices(k, k + 1, lowest);
+  return builder.finish(std::move(metadata));
+}
+
+core::DenseVolume read_dicom_series(const DicomScan& scan, int index, const DicomReadOptions& options) {
+  return read_dicom_volume(scan, index, options).to_dense();
 }
 
 }  // namespace formats

@@ -1,6 +1,6 @@
 #pragma once
 //! \file DICOM series (through GDCM): finding series in folders, files or a DICOMDIR, and reading one
-//! into a DenseVolume with the patient-coordinate geometry. Patient-identifying attributes never
+//! into a sparse Volume with the patient-coordinate geometry. Patient-identifying attributes never
 //! leave this module unless the caller lists them in DicomReadOptions::keep_phi: metadata is a
 //! whitelist, and errors and warnings name files and tags, never values (GDCM's own trace output,
 //! which may quote values, is switched off).
@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "libcore/volume/dense_volume.h"
+#include "libcore/volume/volume.h"
 
 namespace formats {
 
@@ -71,11 +72,14 @@ struct DicomReadOptions {
 //! Metadata: source and source_format = "dicom", modality, series_description, series_uid,
 //! manufacturer_model, slices (positions read), dicom.transfer_syntax, dicom.missing_slices, and
 //! "dicom.<Keyword>" for each keyword of options.keep_phi present in the first file.
-//! Memory: the volume plus one decoded file.
+//! Memory: the sparse volume, one slab of 8 slices (as floats or labels) and one decoded file: the
+//! slices are read in k order and go into the volume a slab at a time.
 //! \throw core::InputError for unreadable, inconsistent or unsupported data (naming file and tag):
 //! truncated pixel data, different Rows/Columns/orientation/PixelSpacing between slices, colour
 //! images, a volume over max_voxels (checked before allocating)
 //! \throw core::UsageError for a keep_phi keyword the DICOM dictionary does not know
+core::Volume read_dicom_volume(const DicomScan& scan, int index, const DicomReadOptions& options);
+//! The same as a dense volume (every voxel), for callers that want one.
 core::DenseVolume read_dicom_series(const DicomScan& scan, int index, const DicomReadOptions& options);
 
 }  // namespace formats

@@ -85,7 +85,7 @@ SampleType sample_type(const Header& header) {
 
 }  // namespace
 
-core::DenseVolume read_metaimage(const std::string& path, const VolumeReadOptions& options) {
+core::Volume read_metaimage_volume(const std::string& path, const VolumeReadOptions& options) {
   std::uint64_t header_end = 0;
   const auto lines = detail::read_header_lines(path, false, is_data_file_line, header_end);
   std::map<std::string, Field> fields;
@@ -152,9 +152,9 @@ core::DenseVolume read_metaimage(const std::string& path, const VolumeReadOption
     axes[a] = {v[0], v[1], v[2]};
   }
   world_origin = {origin[0], origin[1], spatial_dims > 2 ? origin[2] : 0.0};
-  core::DenseVolume volume;
-  volume.geometry = detail::geometry_from_axes(
-      axes, world_origin, {static_cast<int>(spatial[0]), static_cast<int>(spatial[1]), static_cast<int>(spatial[2])}, path);
+  const core::GridGeometry geometry = detail::geometry_from_axes(
+      axes, world_origin, {static_cast<int>(spatial[0]), static_cast<int>(spatial[1]), static_cast<int>(spatial[2])},
+      path);
 
   const SampleType type = sample_type(header);
   const bool is_binary = header.boolean({"binarydata"}, true);
@@ -192,28 +192,29 @@ core::DenseVolume read_metaimage(const std::string& path, const VolumeReadOption
     }
   }
 
-  detail::ByteSource source(data_path, offset,
-                            is_compressed ? detail::ByteSource::Compression::zlib_or_gzip
-                                          : detail::ByteSource::Compression::none);
-  detail::Samples samples;
-  if (is_binary) {
-    source.skip(static_cast<std::uint64_t>(frame) * frame_bytes, "voxel data");
-    samples = detail::read_binary(source, type, voxels, is_big_endian);
-  } else {
-    detail::Samples all = detail::read_ascii(source, type, voxels * frames);
-    samples = frames > 1 ? detail::select_frame(all, {voxels, frames}, 1, frame) : std::move(all);
-  }
-
-  detail::Conversion conversion;
-  conversion.kind = options.kind;
-  detail::fill_volume(samples, conversion, volume, data_path);
-  volume.metadata["source_format"] = "MetaImage";
+  std::map<std::string, std::string> metadata{{"source_format", "MetaImage"}};
   if (const Field* f = header.find({"modality"})) {
     std::string modality = f->value;
     if (modality.rfind("MET_MOD_", 0) == 0) modality = modality.substr(8);
-    if (!modality.empty() && modality != "UNKNOWN") volume.metadata["modality"] = modality;
+    if (!modality.empty() && modality != "UNKNOWN") metadata["modality"] = modality;
   }
-  return volume;
+  detail::Conversion conversion;
+  conversion.kind = options.kind;
+  detail::ByteSource source(
+      data_path, offset,
+      is_compressed ? detail::ByteSource::Compression::zlib_or_gzip : detail::ByteSource::Compression::none);
+  if (is_binary) {
+    source.skip(static_cast<std::uint64_t>(frame) * frame_bytes, "voxel data");
+    detail::BinarySamples samples(source, type, voxels, is_big_endian);
+    return detail::build_volume(samples, conversion, geometry, std::move(metadata), data_path);
+  }
+  detail::Samples all = detail::read_ascii(source, type, voxels * frames);
+  detail::MemorySamples samples(frames > 1 ? detail::select_frame(all, {voxels, frames}, 1, frame) : std::move(all));
+  return detail::build_volume(samples, conversion, geometry, std::move(metadata), data_path);
+}
+
+core::DenseVolume read_metaimage(const std::string& path, const VolumeReadOptions& options) {
+  return read_metaimage_volume(path, options).to_dense();
 }
 
 }  // namespace formats

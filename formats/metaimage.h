@@ -19,12 +19,16 @@
 
 #include "formats/volume_options.h"
 #include "libcore/volume/dense_volume.h"
+#include "libcore/volume/volume.h"
 
 namespace formats {
 
 //! \throw core::InputError / core::ParseError naming the header or data file and the line or byte:
 //! missing files, malformed or unsupported fields, sizes over `options.max_voxels` (refused before
 //! allocating), truncated or corrupt data
+core::Volume read_metaimage_volume(const std::string& path, const VolumeReadOptions& options = {});
+//! The same as a dense volume (every voxel), for callers that want one: the sparse volume is built
+//! first, so this costs the sparse volume and the dense one.
 core::DenseVolume read_metaimage(const std::string& path, const VolumeReadOptions& options = {});
 
 }  // namespace formats

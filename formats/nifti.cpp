@@ -9,6 +9,7 @@
 #include <cstring>
 #include <cctype>
 #include <fstream>
+#include <map>
 #include <optional>
 
 #include "formats/voxel_data.h"
@@ -245,7 +246,7 @@ void ras_axes(const Header& h, std::array<core::Vec3, 3>& axes, core::Vec3& orig
 
 }  // namespace
 
-core::DenseVolume read_nifti(const std::string& path, const VolumeReadOptions& options) {
+core::Volume read_nifti_volume(const std::string& path, const VolumeReadOptions& options) {
   std::string lower = path;
   for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   std::string header_path = path;
@@ -319,8 +320,7 @@ core::DenseVolume read_nifti(const std::string& path, const VolumeReadOptions& o
   auto to_lps = [scale](core::Vec3 v) { return core::Vec3{-scale * v.x, -scale * v.y, scale * v.z}; };
   for (auto& axis : axes) axis = to_lps(axis);
   origin = to_lps(origin);
-  core::DenseVolume volume;
-  volume.geometry = detail::geometry_from_axes(
+  const core::GridGeometry geometry = detail::geometry_from_axes(
       axes, origin, {static_cast<int>(dims[1]), static_cast<int>(dims[2]), static_cast<int>(dims[3])}, header_path);
 
   // Data: after the header (and extensions) at vox_offset, or in the .img file.
@@ -329,23 +329,6 @@ core::DenseVolume read_nifti(const std::string& path, const VolumeReadOptions& o
   const std::uint64_t vox_offset = static_cast<std::uint64_t>(h.vox_offset);
   const std::size_t width = detail::size_of(*type);
   const std::uint64_t frame_skip = static_cast<std::uint64_t>(frame) * voxels * width;
-  std::string data_path = header_path;
-  detail::Samples samples;
-  if (h.is_single_file) {
-    if (vox_offset < h.size)
-      throw core::ParseError("vox_offset " + std::to_string(vox_offset) + " lies inside the header",
-                             core::Location::at_byte(header_path, h.version == 2 ? 168 : 108));
-    source.skip(vox_offset - source.position() + frame_skip, "NIfTI extensions");
-    samples = detail::read_binary(source, *type, voxels, h.is_big_endian);
-  } else {
-    data_path = partner_of(header_path, ".hdr", ".img");
-    if (data_path.empty())
-      throw core::InputError("the header says the data is in a separate .img file, but this is no .hdr", {header_path});
-    detail::ByteSource data(data_path, 0, compression_of(data_path));
-    data.skip(vox_offset + frame_skip, "voxel data");
-    samples = detail::read_binary(data, *type, voxels, h.is_big_endian);
-  }
-
   detail::Conversion conversion;
   conversion.kind = options.kind;
   if (std::isfinite(h.scl_slope) && h.scl_slope != 0 && std::isfinite(h.scl_inter)) {
@@ -353,10 +336,29 @@ core::DenseVolume read_nifti(const std::string& path, const VolumeReadOptions& o
     conversion.intercept = h.scl_inter;
   }
   conversion.is_label_hint = h.intent_code == NIFTI_INTENT_LABEL || h.intent_code == NIFTI_INTENT_NEURONAME;
-  detail::fill_volume(samples, conversion, volume, data_path);
-  volume.metadata["source_format"] = format;
-  volume.metadata["source_space"] = h.sform_code > 0 ? "sform (RAS)" : h.qform_code > 0 ? "qform (RAS)" : "pixdim only";
-  return volume;
+  std::map<std::string, std::string> metadata{{"source_format", format},
+                                              {"source_space", h.sform_code > 0   ? "sform (RAS)"
+                                                               : h.qform_code > 0 ? "qform (RAS)"
+                                                                                  : "pixdim only"}};
+  if (h.is_single_file) {
+    if (vox_offset < h.size)
+      throw core::ParseError("vox_offset " + std::to_string(vox_offset) + " lies inside the header",
+                             core::Location::at_byte(header_path, h.version == 2 ? 168 : 108));
+    source.skip(vox_offset - source.position() + frame_skip, "NIfTI extensions");
+    detail::BinarySamples samples(source, *type, voxels, h.is_big_endian);
+    return detail::build_volume(samples, conversion, geometry, std::move(metadata), header_path);
+  }
+  const std::string data_path = partner_of(header_path, ".hdr", ".img");
+  if (data_path.empty())
+    throw core::InputError("the header says the data is in a separate .img file, but this is no .hdr", {header_path});
+  detail::ByteSource data(data_path, 0, compression_of(data_path));
+  data.skip(vox_offset + frame_skip, "voxel data");
+  detail::BinarySamples samples(data, *type, voxels, h.is_big_endian);
+  return detail::build_volume(samples, conversion, geometry, std::move(metadata), data_path);
+}
+
+core::DenseVolume read_nifti(const std::string& path, const VolumeReadOptions& options) {
+  return read_nifti_volume(path, options).to_dense();
 }
 
 }  // namespace formats

@@ -19,12 +19,16 @@
 
 #include "formats/volume_options.h"
 #include "libcore/volume/dense_volume.h"
+#include "libcore/volume/volume.h"
 
 namespace formats {
 
 //! \param path a `.nii`, `.nii.gz`, `.hdr`, `.hdr.gz`, `.img` or `.img.gz` (for a pair, either file)
 //! \throw core::InputError / core::ParseError naming the file and byte: not NIfTI, unsupported data
 //! type, sizes over `options.max_voxels` (refused before allocating), truncated or corrupt data
+core::Volume read_nifti_volume(const std::string& path, const VolumeReadOptions& options = {});
+//! The same as a dense volume (every voxel), for callers that want one: the sparse volume is built
+//! first, so this costs the sparse volume and the dense one.
 core::DenseVolume read_nifti(const std::string& path, const VolumeReadOptions& options = {});
 
 }  // namespace formats

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cmath>
 #include <map>
+#include <memory>
 #include <optional>
 
 #include "formats/header_text.h"
@@ -181,7 +182,7 @@ std::vector<std::string> data_files(const Field& field, const std::vector<Field>
 
 }  // namespace
 
-core::DenseVolume read_nrrd(const std::string& path, const VolumeReadOptions& options) {
+core::Volume read_nrrd_volume(const std::string& path, const VolumeReadOptions& options) {
   std::uint64_t header_end = 0;
   const auto lines = detail::read_header_lines(path, true, nullptr, header_end);
   auto error_at = [&](const std::string& what, std::int64_t line) {
@@ -328,8 +329,7 @@ core::DenseVolume read_nrrd(const std::string& path, const VolumeReadOptions& op
       throw error_at("space origin needs one vector", origin_field->line);
     origin = {flip[0] * unit[0] * o[0]->x, flip[1] * unit[1] * o[0]->y, flip[2] * unit[2] * o[0]->z};
   }
-  core::DenseVolume volume;
-  volume.geometry = detail::geometry_from_axes(
+  const core::GridGeometry geometry = detail::geometry_from_axes(
       axes, origin,
       {static_cast<int>(spatial_sizes[0]), static_cast<int>(spatial_sizes[1]), static_cast<int>(spatial_sizes[2])}, path);
 
@@ -363,9 +363,9 @@ core::DenseVolume read_nrrd(const std::string& path, const VolumeReadOptions& op
                    find({"data file", "datafile"})->line);
   const std::size_t count_per_file = all_count / data_paths.size();
 
-  // `count` samples of one data file, after its line skip, byte skip and `skipped` samples; the file
-  // holds count_per_file samples (what byte skip -1 counts back from its end).
-  auto read_file = [&](const std::string& data_path, std::uint64_t offset, std::size_t count, std::size_t skipped) {
+  // One data file, opened after its line skip, byte skip and `skipped` samples; the file holds
+  // count_per_file samples (what byte skip -1 counts back from its end).
+  auto open_file = [&](const std::string& data_path, std::uint64_t offset, std::size_t skipped) {
     if (const Field* line_skip = find({"line skip", "lineskip"})) {
       std::uint64_t skip = 0;
       if (!detail::parse_count(line_skip->value, skip)) throw error_at("bad line skip", line_skip->line);
@@ -396,32 +396,16 @@ core::DenseVolume read_nrrd(const std::string& path, const VolumeReadOptions& op
         offset += static_cast<std::uint64_t>(byte_skip);
       }
     }
-    detail::ByteSource source(data_path, offset,
-                              is_gzip ? detail::ByteSource::Compression::zlib_or_gzip
-                                      : detail::ByteSource::Compression::none);
-    if (is_gzip && byte_skip > 0) source.skip(static_cast<std::uint64_t>(byte_skip), "voxel data");  // decompressed
-    if (is_text) return detail::read_ascii(source, *type, count);
-    source.skip(static_cast<std::uint64_t>(skipped) * width, "voxel data");
-    return detail::read_binary(source, *type, count, is_big_endian);
+    auto source = std::make_unique<detail::ByteSource>(
+        data_path, offset,
+        is_gzip ? detail::ByteSource::Compression::zlib_or_gzip : detail::ByteSource::Compression::none);
+    if (is_gzip && byte_skip > 0) source->skip(static_cast<std::uint64_t>(byte_skip), "voxel data");  // decompressed
+    if (!is_text) source->skip(static_cast<std::uint64_t>(skipped) * width, "voxel data");
+    return source;
   };
 
-  detail::Samples samples;
-  const bool is_frame_last = frames > 1 && frame_axes[0] == n - 1;
-  if (data_paths.size() == 1 && !is_text && (frames == 1 || is_frame_last)) {
-    samples = read_file(data_paths.front(), header_offset, voxels, frame * voxels);  // the wanted frame only
-  } else {
-    detail::Samples all;
-    all.type = *type;
-    for (const std::string& data_path : data_paths) {
-      const detail::Samples part = read_file(data_path, header_offset, count_per_file, 0);
-      all.bytes.insert(all.bytes.end(), part.bytes.begin(), part.bytes.end());
-      all.count += part.count;
-    }
-    samples = frames > 1 ? detail::select_frame(all, sizes, frame_axes[0], frame) : std::move(all);
-  }
-  const std::string& data_path = data_paths.front();
-
   // 3D Slicer segmentation (label-map form): segment names by label value.
+  std::map<std::string, std::string> metadata;
   bool is_segmentation = false;
   for (int s = 0;; ++s) {
     const std::string prefix = "Segment" + std::to_string(s) + "_";
@@ -433,7 +417,7 @@ core::DenseVolume read_nrrd(const std::string& path, const VolumeReadOptions& op
     if (layer != pairs.end() && frames > 1 && detail::trim(layer->second) != std::to_string(frame)) continue;
     std::int64_t value = 0;
     if (label != pairs.end() && detail::parse_integer(label->second, value))
-      volume.metadata["segment." + std::to_string(value)] = name->second;
+      metadata["segment." + std::to_string(value)] = name->second;
   }
   if (pairs.count("Segmentation_MasterRepresentation") || pairs.count("Segmentation_ConversionParameters"))
     is_segmentation = true;
@@ -441,10 +425,33 @@ core::DenseVolume read_nrrd(const std::string& path, const VolumeReadOptions& op
   detail::Conversion conversion;
   conversion.kind = options.kind;
   conversion.is_label_hint = is_segmentation;
-  detail::fill_volume(samples, conversion, volume, data_path);
-  volume.metadata["source_format"] = is_segmentation ? "NRRD (3D Slicer segmentation)" : "NRRD";
-  if (const Field* space = find({"space"})) volume.metadata["source_space"] = detail::lowercase(space->value);
-  return volume;
+  metadata["source_format"] = is_segmentation ? "NRRD (3D Slicer segmentation)" : "NRRD";
+  if (const Field* space = find({"space"})) metadata["source_space"] = detail::lowercase(space->value);
+
+  const std::string& data_path = data_paths.front();
+  const bool is_frame_last = frames > 1 && frame_axes[0] == n - 1;
+  if (data_paths.size() == 1 && !is_text && (frames == 1 || is_frame_last)) {
+    // The common case, streamed: the wanted frame only, slab by slab.
+    const auto source = open_file(data_path, header_offset, frame * voxels);
+    detail::BinarySamples samples(*source, *type, voxels, is_big_endian);
+    return detail::build_volume(samples, conversion, geometry, std::move(metadata), data_path);
+  }
+  // Text, several data files or an inner frame axis: the samples at their own width in memory first.
+  detail::Samples all;
+  all.type = *type;
+  for (const std::string& file : data_paths) {
+    const auto source = open_file(file, header_offset, 0);
+    const detail::Samples part = is_text ? detail::read_ascii(*source, *type, count_per_file)
+                                         : detail::read_binary(*source, *type, count_per_file, is_big_endian);
+    all.bytes.insert(all.bytes.end(), part.bytes.begin(), part.bytes.end());
+    all.count += part.count;
+  }
+  detail::MemorySamples samples(frames > 1 ? detail::select_frame(all, sizes, frame_axes[0], frame) : std::move(all));
+  return detail::build_volume(samples, conversion, geometry, std::move(metadata), data_path);
+}
+
+core::DenseVolume read_nrrd(const std::string& path, const VolumeReadOptions& options) {
+  return read_nrrd_volume(path, options).to_dense();
 }
 
 }  // namespace formats

@@ -10,6 +10,7 @@
 #include "formats/nifti.h"
 #include "formats/nrrd.h"
 #include "formats/vdb.h"
+#include "libcore/volume/volume_builder.h"
 
 namespace formats {
 namespace {
@@ -52,24 +53,10 @@ bool exists(const std::string& path) {
 }
 
 // --labels / --image for readers that decide the kind themselves (DICOM, VDB).
-void apply_kind(core::DenseVolume& volume, KindRequest kind, const std::string& path) {
-  if (kind == KindRequest::image && volume.kind == core::VolumeKind::labels) {
-    volume.image.assign(volume.labels.begin(), volume.labels.end());
-    volume.labels = {};
-    volume.kind = core::VolumeKind::image;
-  } else if (kind == KindRequest::labels && volume.kind == core::VolumeKind::image) {
-    volume.labels.resize(volume.image.size());
-    for (std::size_t i = 0; i < volume.image.size(); ++i) {
-      const float v = volume.image[i];
-      if (!(v == std::floor(v)) || v < -2147483648.0f || v >= 2147483648.0f)
-        throw core::InputError("value " + std::to_string(v) + " at voxel " + std::to_string(i) +
-                                   " is not an int32 label (read it as an image)",
-                               {path});
-      volume.labels[i] = static_cast<std::int32_t>(v);
-    }
-    volume.image = {};
-    volume.kind = core::VolumeKind::labels;
-  }
+core::Volume apply_kind(core::Volume volume, KindRequest kind, const std::string& path) {
+  if (kind == KindRequest::image) return core::converted(std::move(volume), core::VolumeKind::image, path);
+  if (kind == KindRequest::labels) return core::converted(std::move(volume), core::VolumeKind::labels, path);
+  return volume;
 }
 
 }  // namespace
@@ -122,18 +109,23 @@ VolumeInput read_volume_input(const std::vector<std::string>& inputs, const Volu
   const std::string& path = inputs.front();
   switch (result.format) {
     case VolumeFormat::vdb: {
-      const core::Volume volume = read_vdb(path);
+      core::Volume volume = read_vdb(path);
       if (volume.geometry().voxel_count() > options.read.max_voxels)
         throw core::InputError(std::to_string(volume.geometry().voxel_count()) + " voxels exceeds the limit of " +
                                    std::to_string(options.read.max_voxels) + " (--max-voxels)",
                                {path});
-      result.volume = volume.to_dense();
-      apply_kind(result.volume, options.read.kind, path);
+      result.volume = apply_kind(std::move(volume), options.read.kind, path);
       break;
     }
-    case VolumeFormat::nifti: result.volume = read_nifti(path, options.read); break;
-    case VolumeFormat::metaimage: result.volume = read_metaimage(path, options.read); break;
-    case VolumeFormat::nrrd: result.volume = read_nrrd(path, options.read); break;
+    case VolumeFormat::nifti:
+      result.volume = read_nifti_volume(path, options.read);
+      break;
+    case VolumeFormat::metaimage:
+      result.volume = read_metaimage_volume(path, options.read);
+      break;
+    case VolumeFormat::nrrd:
+      result.volume = read_nrrd_volume(path, options.read);
+      break;
     case VolumeFormat::dicom: {
       if (options.read.frame >= 0) throw core::UsageError("--frame applies to 4-D NIfTI, MetaImage and NRRD inputs");
       const DicomScan scan = scan_dicom(inputs);
@@ -141,10 +133,10 @@ VolumeInput read_volume_input(const std::vector<std::string>& inputs, const Volu
       dicom.is_strict = options.is_strict;
       dicom.keep_phi = options.keep_phi;
       dicom.max_voxels = options.read.max_voxels;
-      result.volume = read_dicom_series(scan, pick_series(scan, options.series), dicom);
+      result.volume =
+          apply_kind(read_dicom_volume(scan, pick_series(scan, options.series), dicom), options.read.kind, path);
       result.skipped_files = scan.skipped_files;
-      apply_kind(result.volume, options.read.kind, path);
-      if (!result.volume.metadata.count("source_format")) result.volume.metadata["source_format"] = "DICOM";
+      if (!result.volume.metadata().count("source_format")) result.volume.metadata()["source_format"] = "DICOM";
       break;
     }
   }

@@ -13,7 +13,7 @@
 #include "formats/dicom.h"
 #include "formats/volume_options.h"
 #include "libcore/errors.h"
-#include "libcore/volume/dense_volume.h"
+#include "libcore/volume/volume.h"
 
 namespace formats {
 
@@ -34,7 +34,7 @@ struct VolumeInputOptions {
 
 struct VolumeInput {
   VolumeFormat format = VolumeFormat::vdb;
-  core::DenseVolume volume;
+  core::Volume volume;            //!< sparse: never a dense copy of the input
   std::size_t skipped_files = 0;  //!< DICOM: files that were not DICOM images
 };
 
@@ -45,8 +45,9 @@ struct SeriesChoiceError : core::InputError {
   std::vector<DicomSeriesInfo> series;
 };
 
-//! Reads `inputs` (one file of a single-file format, or DICOM files and folders) into a dense volume,
-//! with "source_format" in its metadata. A `.vdb` is expanded to dense.
+//! Reads `inputs` (one file of a single-file format, or DICOM files and folders) into a sparse volume,
+//! with "source_format" in its metadata. Memory: the volume and a few slices of the input (plus, with a
+//! forced kind that differs from the input's, for DICOM and .vdb, a second copy while converting).
 //! \throw SeriesChoiceError, core::InputError (bad input), core::UsageError (--series that matches
 //! nothing, --frame on DICOM)
 VolumeInput read_volume_input(const std::vector<std::string>& inputs, const VolumeInputOptions& options);

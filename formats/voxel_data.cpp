@@ -8,9 +8,12 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <stdexcept>
 #include <unordered_set>
 
 #include "libcore/errors.h"
+#include "libcore/volume/dense_block.h"
+#include "libcore/volume/volume_builder.h"
 
 #include <sys/mman.h>
 #include <sys/stat.h>
@@ -202,9 +205,9 @@ void ByteSource::skip(std::uint64_t n, const std::string& what) {
 
 namespace {
 
-void swap_bytes(std::vector<unsigned char>& bytes, std::size_t width) {
+void swap_bytes(unsigned char* bytes, std::size_t size, std::size_t width) {
   if (width == 1) return;
-  for (std::size_t i = 0; i + width <= bytes.size(); i += width) std::reverse(&bytes[i], &bytes[i] + width);
+  for (std::size_t i = 0; i + width <= size; i += width) std::reverse(bytes + i, bytes + i + width);
 }
 
 std::size_t checked_bytes(std::size_t count, SampleType type, const std::string& path) {
@@ -244,21 +247,52 @@ bool store_as(SampleType type, double value, unsigned char* at) {
 
 }  // namespace
 
+BinarySamples::BinarySamples(ByteSource& source, SampleType type, std::size_t count, bool is_big_endian)
+    : SampleStream(type), source_(source), is_big_endian_(is_big_endian) {
+  const std::size_t bytes = checked_bytes(count, type, source.path());
+  total_ = bytes;
+  // Uncompressed data: a short file is known before anything is allocated.
+  if (!source.is_compressed() && source.stored_bytes() - source.position() < bytes)
+    throw core::ParseError("voxel data ends early: the header needs " + std::to_string(bytes) +
+                               " bytes, the file holds " + std::to_string(source.stored_bytes() - source.position()),
+                           core::Location::at_byte(source.path(), static_cast<std::int64_t>(source.start_offset() +
+                                                                                            source.stored_bytes())));
+}
+
+void BinarySamples::next(unsigned char* into, std::size_t count) {
+  const std::size_t width = size_of(type());
+  const std::size_t bytes = count * width;
+  std::size_t done = 0;
+  while (done < bytes) {
+    const std::size_t got = source_.read_some(into + done, bytes - done);
+    if (got == 0) break;
+    done += got;
+  }
+  delivered_ += done;
+  if (done < bytes)  // the totals, not this slab's: what the user can check against the header
+    throw core::ParseError(std::string(source_.is_compressed() ? "compressed " : "") + "voxel data ends early: got " +
+                               std::to_string(delivered_) + " of " + std::to_string(total_) + " bytes",
+                           core::Location::at_byte(source_.path(), static_cast<std::int64_t>(source_.read_offset())));
+  if (is_big_endian_) swap_bytes(into, count * width, width);  // every supported host is little-endian
+}
+
+MemorySamples::MemorySamples(Samples samples) : SampleStream(samples.type), samples_(std::move(samples)) {}
+
+void MemorySamples::next(unsigned char* into, std::size_t count) {
+  const std::size_t bytes = count * size_of(type());
+  if (bytes > samples_.bytes.size() - at_) throw std::logic_error("MemorySamples: more samples asked for than held");
+  std::memcpy(into, samples_.bytes.data() + at_, bytes);
+  at_ += bytes;
+}
+
 Samples read_binary(ByteSource& source, SampleType type, std::size_t count, bool is_big_endian) {
+  BinarySamples stream(source, type, count, is_big_endian);
   Samples samples;
   samples.type = type;
   samples.count = count;
-  const std::size_t bytes = checked_bytes(count, type, source.path());
-  // Uncompressed data: a short file is known before anything is allocated.
-  if (!source.is_compressed() && source.stored_bytes() - source.position() < bytes)
-    throw core::ParseError("voxel data ends early: the header needs " + std::to_string(bytes) + " bytes, the file holds " +
-                               std::to_string(source.stored_bytes() - source.position()),
-                           core::Location::at_byte(source.path(), static_cast<std::int64_t>(
-                                                                      source.start_offset() + source.stored_bytes())));
-  reserve_huge(samples.bytes, bytes);
-  samples.bytes.resize(bytes);
-  source.read(samples.bytes.data(), bytes, "voxel data");
-  if (is_big_endian) swap_bytes(samples.bytes, size_of(type));  // every supported host is little-endian
+  reserve_huge(samples.bytes, count * size_of(type));
+  samples.bytes.resize(count * size_of(type));
+  stream.next(samples.bytes.data(), count);
   return samples;
 }
 
@@ -326,7 +360,7 @@ Samples select_frame(const Samples& all, const std::vector<std::size_t>& sizes, 
 }
 
 // ---------------------------------------------------------------------------------------------
-// Samples -> DenseVolume
+// Samples -> Volume, slab by slab
 
 namespace {
 
@@ -337,43 +371,50 @@ std::string voxel_name(std::size_t index, const core::GridGeometry& g) {
          std::to_string(index / (nx * ny)) + ")";
 }
 
-// Few distinct values, all in [0, 2^31): labels. Stops counting as soon as the answer is known.
+//! Whether the integer samples seen so far are labels: at most max_auto_labels distinct values, all in
+//! [0, 2^31). Fed slab by slab; once the answer is no it stays no.
 template <class T>
-bool looks_like_labels(const T* data, std::size_t n) {
-  if constexpr (sizeof(T) <= 2) {
-    std::vector<char> seen(std::size_t(1) << (8 * sizeof(T)), 0);
-    std::size_t distinct = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      const T v = data[i];
-      if constexpr (std::is_signed_v<T>) {
-        if (v < 0) return false;
+class LabelCensus {
+ public:
+  bool admits(const T* data, std::size_t n) {
+    if constexpr (sizeof(T) <= 2) {
+      if (seen_.empty()) seen_.assign(std::size_t(1) << (8 * sizeof(T)), 0);
+      for (std::size_t i = 0; i < n; ++i) {
+        const T v = data[i];
+        if constexpr (std::is_signed_v<T>) {
+          if (v < 0) return false;
+        }
+        char& s = seen_[static_cast<std::size_t>(static_cast<std::make_unsigned_t<T>>(v))];
+        if (!s) {
+          s = 1;
+          if (++distinct_ > max_auto_labels) return false;
+        }
       }
-      char& s = seen[static_cast<std::size_t>(static_cast<std::make_unsigned_t<T>>(v))];
-      if (!s) {
-        s = 1;
-        if (++distinct > max_auto_labels) return false;
+      return true;
+    } else {
+      T last = 0;
+      bool has_last = false;
+      for (std::size_t i = 0; i < n; ++i) {
+        const T v = data[i];
+        if (has_last && v == last) continue;
+        if constexpr (std::is_signed_v<T>) {
+          if (v < 0) return false;
+        }
+        if (static_cast<std::uint64_t>(v) > static_cast<std::uint64_t>(std::numeric_limits<std::int32_t>::max()))
+          return false;
+        last = v;
+        has_last = true;
+        if (set_.insert(v).second && set_.size() > max_auto_labels) return false;
       }
+      return true;
     }
-    return true;
-  } else {
-    std::unordered_set<T> seen;
-    T last = 0;
-    bool has_last = false;
-    for (std::size_t i = 0; i < n; ++i) {
-      const T v = data[i];
-      if (has_last && v == last) continue;
-      if constexpr (std::is_signed_v<T>) {
-        if (v < 0) return false;
-      }
-      if (static_cast<std::uint64_t>(v) > static_cast<std::uint64_t>(std::numeric_limits<std::int32_t>::max()))
-        return false;
-      last = v;
-      has_last = true;
-      if (seen.insert(v).second && seen.size() > max_auto_labels) return false;
-    }
-    return true;
   }
-}
+
+ private:
+  std::vector<char> seen_;  // small types: a table of every value
+  std::size_t distinct_ = 0;
+  std::unordered_set<T> set_;  // wider types
+};
 
 template <class T>
 bool fits_int32(const T* data, std::size_t n) {
@@ -391,78 +432,121 @@ bool fits_int32(const T* data, std::size_t n) {
   }
 }
 
+bool is_all_zero(const unsigned char* bytes, std::size_t n) {
+  unsigned char any = 0;
+  for (std::size_t i = 0; i < n; ++i) any |= bytes[i];
+  return any == 0;
+}
+
+//! How the slabs of one read become values.
+enum class Target {
+  image,            //!< floats
+  labels,           //!< int32, every value checked
+  probable_labels,  //!< int32 while the values allow it (KindRequest::automatic), then floats
+};
+
 template <class T>
-void fill_typed(const T* data, std::size_t n, SampleType type, const Conversion& c, core::DenseVolume& volume,
-                const std::string& path) {
+core::Volume build_typed(SampleStream& stream, const Conversion& c, const core::GridGeometry& g,
+                         std::map<std::string, std::string> metadata, const std::string& path) {
+  const SampleType type = stream.type();
   const bool is_scaled = c.slope != 1.0 || c.intercept != 0.0;
-  bool wants_labels = false;
-  switch (c.kind) {
-    case KindRequest::image: wants_labels = false; break;
-    case KindRequest::labels: wants_labels = true; break;
-    case KindRequest::automatic:
-      if (!is_integer(type) || is_scaled) {
-        wants_labels = false;
-      } else if (c.is_label_hint) {
-        wants_labels = fits_int32(data, n);
-      } else {
-        wants_labels = looks_like_labels(data, n);
-      }
-      break;
+  Target target = Target::image;
+  if (c.kind == KindRequest::labels) {
+    target = Target::labels;
+  } else if (c.kind == KindRequest::automatic && is_integer(type) && !is_scaled) {
+    target = Target::probable_labels;
   }
+  LabelCensus<T> census;
+  core::VolumeBuilder builder(g, target == Target::image ? core::VolumeKind::image : core::VolumeKind::labels);
 
-  if (!wants_labels) {
-    volume.kind = core::VolumeKind::image;
-    volume.labels.clear();
-    reserve_huge(volume.image, n);
-    volume.image.resize(n);
-    if (is_scaled) {
-      for (std::size_t i = 0; i < n; ++i)
-        volume.image[i] = static_cast<float>(c.slope * static_cast<double>(data[i]) + c.intercept);
-    } else {
-      for (std::size_t i = 0; i < n; ++i) volume.image[i] = static_cast<float>(data[i]);
-    }
-    return;
-  }
-
-  volume.kind = core::VolumeKind::labels;
-  volume.image.clear();
-  reserve_huge(volume.labels, n);
-  volume.labels.resize(n);
+  const std::size_t plane = static_cast<std::size_t>(g.size[0]) * static_cast<std::size_t>(g.size[1]);
+  const std::size_t slab_values = plane * static_cast<std::size_t>(core::VolumeBuilder::slab_depth);
+  core::BlockValues<T> samples(std::min(slab_values, g.voxel_count()));
+  core::BlockValues<float> image;
+  core::BlockValues<std::int32_t> labels;
+  const bool is_zero_background = c.intercept == 0.0;  // a sample 0 is the value 0
   constexpr double low = static_cast<double>(std::numeric_limits<std::int32_t>::min());
   constexpr double high = static_cast<double>(std::numeric_limits<std::int32_t>::max());
-  if (!is_scaled && is_integer(type) && fits_int32(data, n)) {
-    for (std::size_t i = 0; i < n; ++i) volume.labels[i] = static_cast<std::int32_t>(data[i]);
-    return;
-  }
-  for (std::size_t i = 0; i < n; ++i) {
-    const double value = c.slope * static_cast<double>(data[i]) + c.intercept;
-    if (!(value == std::floor(value)) || value < low || value > high) {
-      char text[64];
-      std::snprintf(text, sizeof text, "%.9g", value);
-      throw core::InputError("value " + std::string(text) + " at voxel " + voxel_name(i, volume.geometry) +
-                                 " is not an int32 label (read it as an image)",
-                             {path});
+  for (int k0 = 0; k0 < g.size[2]; k0 += core::VolumeBuilder::slab_depth) {
+    const int depth = std::min(core::VolumeBuilder::slab_depth, g.size[2] - k0);
+    const std::size_t n = plane * static_cast<std::size_t>(depth);
+    const T* data = samples.data();
+    stream.next(reinterpret_cast<unsigned char*>(samples.data()), n);
+    // Empty slabs (most of a sparse segmentation) cost the reading only.
+    const bool is_empty =
+        is_zero_background && is_all_zero(reinterpret_cast<const unsigned char*>(data), n * sizeof(T));
+    if (target == Target::probable_labels) {
+      const T zero = 0;
+      const bool is_labels = c.is_label_hint ? fits_int32(data, n)
+                             : is_empty      ? census.admits(&zero, 1)
+                                             : census.admits(data, n);
+      if (!is_labels) {
+        builder.make_image();
+        target = Target::image;
+      }
     }
-    volume.labels[i] = static_cast<std::int32_t>(value);
+    if (is_empty) continue;
+    if (target == Target::image) {
+      image.resize(n);
+      if (is_scaled) {
+        for (std::size_t i = 0; i < n; ++i)
+          image[i] = static_cast<float>(c.slope * static_cast<double>(data[i]) + c.intercept);
+      } else {
+        for (std::size_t i = 0; i < n; ++i) image[i] = static_cast<float>(data[i]);
+      }
+      builder.add_slab(k0, depth, image.data());
+      continue;
+    }
+    labels.resize(n);
+    if (!is_scaled && is_integer(type) && fits_int32(data, n)) {
+      for (std::size_t i = 0; i < n; ++i) labels[i] = static_cast<std::int32_t>(data[i]);
+    } else {
+      for (std::size_t i = 0; i < n; ++i) {
+        const double value = c.slope * static_cast<double>(data[i]) + c.intercept;
+        if (!(value == std::floor(value)) || value < low || value > high) {
+          char text[64];
+          std::snprintf(text, sizeof text, "%.9g", value);
+          throw core::InputError("value " + std::string(text) + " at voxel " +
+                                     voxel_name(static_cast<std::size_t>(k0) * plane + i, g) +
+                                     " is not an int32 label (read it as an image)",
+                                 {path});
+        }
+        labels[i] = static_cast<std::int32_t>(value);
+      }
+    }
+    builder.add_slab(k0, depth, labels.data());
   }
+  return builder.finish(std::move(metadata));
 }
 
 }  // namespace
 
-void fill_volume(const Samples& s, const Conversion& c, core::DenseVolume& volume, const std::string& path) {
-  const void* p = s.bytes.data();
-  switch (s.type) {
-    case SampleType::u8: return fill_typed(static_cast<const std::uint8_t*>(p), s.count, s.type, c, volume, path);
-    case SampleType::i8: return fill_typed(static_cast<const std::int8_t*>(p), s.count, s.type, c, volume, path);
-    case SampleType::u16: return fill_typed(static_cast<const std::uint16_t*>(p), s.count, s.type, c, volume, path);
-    case SampleType::i16: return fill_typed(static_cast<const std::int16_t*>(p), s.count, s.type, c, volume, path);
-    case SampleType::u32: return fill_typed(static_cast<const std::uint32_t*>(p), s.count, s.type, c, volume, path);
-    case SampleType::i32: return fill_typed(static_cast<const std::int32_t*>(p), s.count, s.type, c, volume, path);
-    case SampleType::u64: return fill_typed(static_cast<const std::uint64_t*>(p), s.count, s.type, c, volume, path);
-    case SampleType::i64: return fill_typed(static_cast<const std::int64_t*>(p), s.count, s.type, c, volume, path);
-    case SampleType::f32: return fill_typed(static_cast<const float*>(p), s.count, s.type, c, volume, path);
-    case SampleType::f64: return fill_typed(static_cast<const double*>(p), s.count, s.type, c, volume, path);
+core::Volume build_volume(SampleStream& stream, const Conversion& c, const core::GridGeometry& g,
+                          std::map<std::string, std::string> metadata, const std::string& path) {
+  auto m = std::move(metadata);
+  switch (stream.type()) {
+    case SampleType::u8:
+      return build_typed<std::uint8_t>(stream, c, g, std::move(m), path);
+    case SampleType::i8:
+      return build_typed<std::int8_t>(stream, c, g, std::move(m), path);
+    case SampleType::u16:
+      return build_typed<std::uint16_t>(stream, c, g, std::move(m), path);
+    case SampleType::i16:
+      return build_typed<std::int16_t>(stream, c, g, std::move(m), path);
+    case SampleType::u32:
+      return build_typed<std::uint32_t>(stream, c, g, std::move(m), path);
+    case SampleType::i32:
+      return build_typed<std::int32_t>(stream, c, g, std::move(m), path);
+    case SampleType::u64:
+      return build_typed<std::uint64_t>(stream, c, g, std::move(m), path);
+    case SampleType::i64:
+      return build_typed<std::int64_t>(stream, c, g, std::move(m), path);
+    case SampleType::f32:
+      return build_typed<float>(stream, c, g, std::move(m), path);
+    case SampleType::f64:
+      return build_typed<double>(stream, c, g, std::move(m), path);
   }
+  throw std::logic_error("build_volume: unknown sample type");
 }
 
 std::size_t checked_voxel_count(const std::vector<std::size_t>& sizes, std::size_t max_voxels,

@@ -1,12 +1,13 @@
 #pragma once
 //! \file Internal to the image readers of formats/ (NIfTI, MetaImage, NRRD): voxel data read from a
 //! file (raw, zlib or gzip, binary or ASCII) with bounds checks, and stored samples turned into a
-//! DenseVolume (image or labels).
+//! sparse Volume (image or labels) slab by slab, so that a read never holds a dense copy of the volume.
 
 #include <array>
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -14,6 +15,7 @@
 #include "libcore/geometry/vec3.h"
 #include "formats/volume_options.h"
 #include "libcore/volume/dense_volume.h"
+#include "libcore/volume/volume.h"
 
 namespace formats {
 
@@ -50,6 +52,8 @@ class ByteSource {
   std::uint64_t position() const { return position_; }
   //! Bytes of the file from the start offset to its end (compressed size when compressed).
   std::uint64_t stored_bytes() const { return stored_bytes_; }
+  //! Byte of the file up to which the data has been read (compressed bytes when compressed).
+  std::uint64_t read_offset() const { return is_compressed() ? offset_ + consumed_ : offset_ + position_; }
   //! Byte of the file where the data starts.
   std::uint64_t start_offset() const { return offset_; }
   bool is_compressed() const { return compression_ != Compression::none; }
@@ -72,7 +76,7 @@ struct Samples {
   std::vector<unsigned char> bytes;  //!< count * size_of(type)
 };
 
-//! Reads `count` binary samples. \throw core::ParseError when the data ends early
+//! Reads `count` binary samples into memory. \throw core::ParseError when the data ends early
 Samples read_binary(ByteSource& source, SampleType type, std::size_t count, bool is_big_endian);
 //! Reads `count` samples written as text numbers separated by white space (or commas).
 //! \throw core::ParseError naming the byte of a bad number or where the data ended
@@ -89,10 +93,54 @@ struct Conversion {
   bool is_label_hint = false;       //!< the format says labels (NIfTI intent, .seg.nrrd)
 };
 
-//! Fills `volume.image` or `volume.labels` (and `volume.kind`) from `samples`; the geometry must be set.
-//! \throw core::InputError naming `path` when labels are asked for and a value is not an int32
-void fill_volume(const Samples& samples, const Conversion& conversion, core::DenseVolume& volume,
-                 const std::string& path);
+//! Samples delivered in file order (i fastest, then j, then k), a few slices at a time.
+class SampleStream {
+ public:
+  explicit SampleStream(SampleType type) : type_(type) {}
+  virtual ~SampleStream() = default;
+  SampleType type() const { return type_; }
+  //! Writes the next `count` samples into `into` (count * size_of(type()) bytes), native byte order.
+  //! \throw core::ParseError when the data ends early
+  virtual void next(unsigned char* into, std::size_t count) = 0;
+
+ private:
+  SampleType type_;
+};
+
+//! Binary samples read from `source` as they are asked for: compressed data is inflated no further
+//! than the samples the header declares.
+class BinarySamples : public SampleStream {
+ public:
+  //! \throw core::ParseError when uncompressed data is shorter than `count` samples (known before
+  //! anything is read or allocated)
+  BinarySamples(ByteSource& source, SampleType type, std::size_t count, bool is_big_endian);
+  void next(unsigned char* into, std::size_t count) override;
+
+ private:
+  ByteSource& source_;
+  bool is_big_endian_;
+  std::uint64_t total_ = 0, delivered_ = 0;  // bytes
+};
+
+//! Samples already in memory (text data, several data files, a frame picked out of others).
+class MemorySamples : public SampleStream {
+ public:
+  explicit MemorySamples(Samples samples);
+  void next(unsigned char* into, std::size_t count) override;
+
+ private:
+  Samples samples_;
+  std::size_t at_ = 0;  // bytes delivered
+};
+
+//! The volume of `geometry` whose voxels are `stream`'s samples converted by `conversion`, built slab
+//! by slab (core::VolumeBuilder): memory is the sparse volume plus one slab of samples and values.
+//! With KindRequest::automatic the slabs go in as labels while the values seen so far allow it, and
+//! the volume becomes an image at the first slab that does not.
+//! \throw core::InputError naming `path` and the voxel when labels are asked for and a value is not
+//! an int32; core::ParseError when the samples end early
+core::Volume build_volume(SampleStream& stream, const Conversion& conversion, const core::GridGeometry& geometry,
+                          std::map<std::string, std::string> metadata, const std::string& path);
 
 //! The product of `sizes`. \throw core::InputError naming `path` when it is 0, overflows, or
 //! exceeds `max_voxels`

@@ -93,10 +93,9 @@ void run(const core::cli::Args& args, core::cli::Report& report) {
     std::cout.flush();
     throw;
   }
-  if (has_crop) input.volume = core::crop(input.volume, box);
-
-  core::Volume volume = core::Volume::from_dense(input.volume);
-  input.volume = core::DenseVolume{};  // the dense copy is no longer needed: free it before writing
+  // Read sparse, slab by slab: the memory of the volume itself, never a dense copy.
+  core::Volume volume = has_crop ? core::crop(input.volume, box) : std::move(input.volume);
+  input.volume = core::Volume{};
   formats::VdbWriteOptions write;
   write.provenance = args.provenance();
   formats::write_vdb(volume, args.output(), write);

@@ -202,8 +202,8 @@ void run(const core::cli::Args& args, core::cli::Report& report) {
       }
       case InputKind::volume: {
         const formats::VolumeInput volume = formats::read_volume_input({input}, {});
-        scene.add_volume(volume.volume, input);
-        voxels += volume.volume.geometry.voxel_count();
+        scene.add_volume(volume.volume.to_dense(), input);
+        voxels += volume.volume.geometry().voxel_count();
         has_volume = true;
         break;
       }

@@ -200,7 +200,7 @@ nlohmann::json apply_image_materials(const core::cli::Args& args, const core::Im
   const std::string path = args.get<std::string>("image");
   formats::VolumeInputOptions read;
   read.read.kind = formats::KindRequest::image;
-  const core::Volume image = core::Volume::from_dense(formats::read_volume_input({path}, read).volume);
+  const core::Volume image = formats::read_volume_input({path}, read).volume;
   core::ImageMaterials m;
   try {
     m = core::map_image_materials(mesh, image, params);

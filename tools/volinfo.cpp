@@ -54,7 +54,7 @@ void run(const core::cli::Args& args, core::cli::Report& report) {
       options.read.frame = std::stoi(frame);
     }
     if (args.given("series")) options.series = args.get<std::string>("series");
-    volume = core::Volume::from_dense(formats::read_volume_input(args.inputs(), options).volume);
+    volume = formats::read_volume_input(args.inputs(), options).volume;
   }
 
   const core::GridGeometry& g = volume.geometry();

@@ -4,6 +4,8 @@
 #include <cstring>
 
 #include "libcore/errors.h"
+#include "libcore/volume/dense_block.h"
+#include "libcore/volume/volume_builder.h"
 
 namespace core {
 namespace {
@@ -55,9 +57,12 @@ CropBox parse_crop_box(const std::string& text) {
   return box;
 }
 
-DenseVolume crop(const DenseVolume& volume, const CropBox& box) {
-  const GridGeometry& g = volume.geometry;
-  std::array<int, 3> first = box.first, size{};
+namespace {
+
+// The first voxel and the size of `box` in `g`, and the geometry of the result.
+GridGeometry cropped_geometry(const GridGeometry& g, const CropBox& box, std::array<int, 3>& first) {
+  first = box.first;
+  std::array<int, 3> size{};
   static const char* const names = "ijk";
   for (std::size_t a = 0; a < 3; ++a) {
     const int last = box.last[a] < 0 ? g.size[a] - 1 : box.last[a];
@@ -66,19 +71,49 @@ DenseVolume crop(const DenseVolume& volume, const CropBox& box) {
                        std::to_string(last) + " is empty or outside the volume (0:" + std::to_string(g.size[a] - 1) + ")");
     size[a] = last - first[a] + 1;
   }
+  GridGeometry out = g;
+  out.size = size;
+  const Vec3 origin = g.to_world(first[0], first[1], first[2]);
+  out.origin = {origin.x, origin.y, origin.z};
+  return out;
+}
+
+template <class T>
+void crop_slabs(const Volume& volume, const IndexBox& box, VolumeBuilder& builder) {
+  for_each_slab(volume, box, VolumeBuilder::slab_depth, [&](const DenseBlock<T>& slab) {
+    builder.add_slab(slab.box.first[2] - box.first[2], slab.box.size(2), slab.values.data());
+  });
+}
+
+}  // namespace
+
+DenseVolume crop(const DenseVolume& volume, const CropBox& box) {
+  std::array<int, 3> first{};
   DenseVolume out;
   out.kind = volume.kind;
   out.metadata = volume.metadata;
-  out.geometry = g;
-  out.geometry.size = size;
-  const Vec3 origin = g.to_world(first[0], first[1], first[2]);
-  out.geometry.origin = {origin.x, origin.y, origin.z};
+  out.geometry = cropped_geometry(volume.geometry, box, first);
   if (volume.kind == VolumeKind::image) {
-    out.image = cut(volume.image, g, first, size);
+    out.image = cut(volume.image, volume.geometry, first, out.geometry.size);
   } else {
-    out.labels = cut(volume.labels, g, first, size);
+    out.labels = cut(volume.labels, volume.geometry, first, out.geometry.size);
   }
   return out;
+}
+
+Volume crop(const Volume& volume, const CropBox& box) {
+  std::array<int, 3> first{};
+  const GridGeometry geometry = cropped_geometry(volume.geometry(), box, first);
+  IndexBox from;
+  from.first = first;
+  for (std::size_t a = 0; a < 3; ++a) from.last[a] = first[a] + geometry.size[a] - 1;
+  VolumeBuilder builder(geometry, volume.kind());
+  if (volume.kind() == VolumeKind::image) {
+    crop_slabs<float>(volume, from, builder);
+  } else {
+    crop_slabs<std::int32_t>(volume, from, builder);
+  }
+  return builder.finish(volume.metadata());
 }
 
 }  // namespace core

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "libcore/volume/dense_volume.h"
+#include "libcore/volume/volume.h"
 
 namespace core {
 
@@ -22,5 +23,7 @@ CropBox parse_crop_box(const std::string& text);
 //! The voxels of `box` (an end of -1 is the last voxel of its axis); kind and metadata kept.
 //! \throw UsageError when the box is empty or reaches outside the volume
 DenseVolume crop(const DenseVolume& volume, const CropBox& box);
+//! The same for a sparse volume, slab by slab: it costs the result and one slab.
+Volume crop(const Volume& volume, const CropBox& box);
 
 }  // namespace core

@@ -27,6 +27,7 @@ add_library(medmesh_fuzz_parsers STATIC
   ${PROJECT_SOURCE_DIR}/libcore/volume/volume.cpp
   ${PROJECT_SOURCE_DIR}/libcore/volume/volume_blocks.cpp
   ${PROJECT_SOURCE_DIR}/libcore/volume/dense_block.cpp
+  ${PROJECT_SOURCE_DIR}/libcore/volume/volume_builder.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_support.cpp)
 target_include_directories(medmesh_fuzz_parsers PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_compile_options(medmesh_fuzz_parsers PUBLIC ${MEDMESH_SANITIZE} PRIVATE -fsanitize=fuzzer-no-link)

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <zlib.h>
 
+#include <chrono>
 #include <cstring>
 
 #include "libcore/errors.h"
@@ -268,3 +269,47 @@ TEST(MetaImage, Frog) {
 }
 
 }  // namespace
+
+// Slab by slab: the kind is still decided over the whole volume. Slices 0-15 (two slabs) look like
+// labels (three values), the last slab brings 200 more: an image, every value kept.
+TEST(MetaImage, KindIsDecidedOverEverySlab) {
+  test::TempDir dir;
+  const int nx = 7, ny = 5, nz = 23;
+  std::vector<double> v(static_cast<std::size_t>(nx * ny * nz));
+  for (std::size_t n = 0; n < v.size(); ++n) {
+    const std::size_t k = n / (nx * ny);
+    v[n] = k < 16 ? static_cast<double>(n % 3) : static_cast<double>(3 + (n % 200));
+  }
+  const std::string dims = "NDims = 3\nDimSize = 7 5 23\nElementType = MET_USHORT\nElementDataFile = k.raw\n";
+  test::write_file(dir.file("k.raw"), encode<std::uint16_t>(v, false));
+  test::write_file(dir.file("k.mhd"), dims);
+  const core::DenseVolume image = formats::read_metaimage(dir.file("k.mhd"));
+  ASSERT_EQ(image.kind, core::VolumeKind::image);
+  for (std::size_t n = 0; n < v.size(); ++n) ASSERT_EQ(image.image[n], static_cast<float>(v[n])) << n;
+  // The same data with only slice 22 changed: labels throughout (the last slab is a thin one).
+  for (std::size_t n = 0; n < v.size(); ++n) v[n] = n / (nx * ny) == 22 ? 7 : static_cast<double>(n % 3);
+  test::write_file(dir.file("k.raw"), encode<std::uint16_t>(v, false));
+  const core::DenseVolume labels = formats::read_metaimage(dir.file("k.mhd"));
+  ASSERT_EQ(labels.kind, core::VolumeKind::labels);
+  for (std::size_t n = 0; n < v.size(); ++n) ASSERT_EQ(labels.labels[n], static_cast<std::int32_t>(v[n])) << n;
+}
+
+// Compressed data is inflated no further than the header's size: a stream holding 256 MiB of zeros
+// behind a 16^3 header is read in well under the time inflating it all takes.
+TEST(MetaImage, CompressedDataIsNotInflatedPastTheHeader) {
+  test::TempDir dir;
+  std::string zeros(std::size_t(1) << 28, '\0');
+  zeros[5] = 3;
+  test::write_file(dir.file("bomb.zraw"), zlib(zeros));
+  zeros = {};
+  test::write_file(dir.file("bomb.mhd"),
+                   "NDims = 3\nDimSize = 16 16 16\nElementType = MET_UCHAR\n"
+                   "CompressedData = True\nElementDataFile = bomb.zraw\n");
+  const auto start = std::chrono::steady_clock::now();
+  const core::Volume v = formats::read_metaimage_volume(dir.file("bomb.mhd"));
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_EQ(v.geometry().voxel_count(), 4096u);
+  EXPECT_EQ(v.value(5, 0, 0), 3.0);
+  EXPECT_EQ(v.stored_voxels(), 1u);
+  EXPECT_LT(seconds, 0.1);  // inflating the whole stream takes about 0.3 s on an idle machine
+}

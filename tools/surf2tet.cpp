@@ -1,6 +1,7 @@
 // surf2tet: constrained Delaunay tetrahedralization with quality refinement of a closed surface
 // (the thesis' step 4, TetGen -pq1.414), through TetGen's library interface.
 
+#include <algorithm>
 #include <chrono>
 #include <optional>
 #include <string>
@@ -13,10 +14,10 @@
 #include "libcore/errors.h"
 #include "libcore/io/atomic_output.h"
 #include "libcore/io/log.h"
-#include "libcore/surface/shell_nesting.h"
-#include "libcore/surface/surface_repair.h"
 #include "libcore/surface/material_check.h"
 #include "libcore/surface/self_intersections.h"
+#include "libcore/surface/shell_nesting.h"
+#include "libcore/surface/surface_repair.h"
 #include "libcore/tetmesh/material_plc.h"
 #include "libcore/tetmesh/meshable_surface.h"
 #include "libcore/tetmesh/surface_plc.h"
@@ -28,27 +29,37 @@
 namespace {
 
 core::cli::Spec spec() {
-  return core::cli::Spec("surf2tet", "tetrahedral mesh of a closed surface (TetGen: constrained Delaunay, quality refinement)")
+  return core::cli::Spec("surf2tet",
+                         "tetrahedral mesh of a closed surface (TetGen: constrained Delaunay, quality refinement)")
       .input("input", "closed surface (.ply, '-' = stdin), or a TetGen .poly/.smesh")
-      .output("basename of the outputs OUT.node, OUT.ele, OUT.face (boundary faces, normals pointing into the "
-              "mesh as TetGen writes them) and OUT.vtk; or one file in the format of its extension (.inp, .bdf, "
-              ".cdb, .msh, .feb, .vtu, .mesh: see tet2fem)")
-      .optional("switches", "TetGen switches as its program takes them, e.g. pq1.414 or -pq1.2a0.5V; p, z (and A "
-                            "with --regions) are added; other options append to them")
+      .output(
+          "basename of the outputs OUT.node, OUT.ele, OUT.face (boundary faces, normals pointing into the "
+          "mesh as TetGen writes them) and OUT.vtk; or one file in the format of its extension (.inp, .bdf, "
+          ".cdb, .msh, .feb, .vtu, .mesh: see tet2fem)")
+      .optional("switches",
+                "TetGen switches as its program takes them, e.g. pq1.414 or -pq1.2a0.5V; p, z (and A "
+                "with --regions) are added; other options append to them")
       .option("radius-edge", 1.414, "radius-edge ratio bound (TetGen q); applies unless --switches is given without it",
               core::cli::at_least(1.0))
-      .optional("min-dihedral", "minimum dihedral angle bound in degrees (TetGen q RATIO/ANGLE)", core::cli::in_range(0, 70))
+      .optional("min-dihedral", "minimum dihedral angle bound in degrees (TetGen q RATIO/ANGLE)",
+                core::cli::in_range(0, 70))
       .optional("max-volume", "maximum tet volume in mm^3 (TetGen a)", core::cli::at_least(0))
       .option("optimize", 2, "mesh optimization level (TetGen O; 0 = none); added only when given",
               core::cli::in_range(0, 9))
-      .flag("regions", "a region attribute per enclosed shell (1, 2, ... by shell), as cell data in OUT.vtk; on a "
-                       "multi-material surface (per-face region and region2, as vol2surf --all-labels writes), "
-                       "attribute = label")
+      .flag("regions",
+            "a region attribute per enclosed shell (1, 2, ... by shell), as cell data in OUT.vtk; on a "
+            "multi-material surface (per-face region and region2, as vol2surf --all-labels writes), "
+            "attribute = label")
       .flag("fill-cavities", "mesh the inside of cavities too (no hole seeds), as TetGen does with a bare surface")
-      .flag("repair", "repair the surface first, as surfrepair does with its defaults (merge duplicates, fill "
-                      "holes of up to 100 edges, remove self-intersections, orient shells)")
-      .flag("no-check", "skip the surface check (holes, non-manifold edges, self-intersections) for a surface known "
-                        "to be clean, e.g. by surfcheck; TetGen then reports what it finds")
+      .flag("repair",
+            "repair the surface first, as surfrepair does with its defaults (merge duplicates, fill "
+            "holes of up to 100 edges, remove self-intersections, orient shells)")
+      .flag("no-check",
+            "skip the surface check (holes, non-manifold edges, self-intersections) for a surface known "
+            "to be clean, e.g. by surfcheck; TetGen then reports what it finds")
+      .flag("no-retry",
+            "fail when TetGen fails, instead of trying again with 'M', a tiny perturbation of the "
+            "points (1e-6 of the bounding box), 'Y', then all three")
       .flag("no-vtk", "do not write OUT.vtk")
       .flag("ascii", "write OUT.vtk as ASCII instead of binary")
       .example("surf2tet spleen.ply -o spleen.1")
@@ -60,9 +71,9 @@ core::cli::Spec spec() {
 struct Prepared {
   core::Plc plc;
   bool is_ply = false;
-  std::optional<core::ShellNesting> nesting;  // when the seeds were computed from the shells
-  std::vector<double> region_volumes;         // per region attribute k at k - 1, from the surface
-  std::optional<core::SurfaceMesh> materials;  // a multi-material surface, for its faces' labels
+  std::optional<core::ShellNesting> nesting;       // when the seeds were computed from the shells
+  std::vector<double> region_volumes;              // per region attribute k at k - 1, from the surface
+  std::vector<core::MaterialPair> material_pairs;  // of a multi-material surface: its faces' labels by marker
   std::optional<core::MaterialCheck> material_check;
   std::size_t hole_seeds = 0;
 };
@@ -88,12 +99,11 @@ void prepare_materials(const core::cli::Args& args, const std::string& name, cor
                                   {name});
   }
   core::MaterialPlcOptions options;
-  options.with_regions = args.flag("regions");
   options.fill_cavities = args.flag("fill-cavities");
   core::MaterialPlc plc = core::material_plc(surface, check, options, name);
   prepared.plc = std::move(plc.plc);
   prepared.hole_seeds = plc.hole_seeds;
-  prepared.materials = std::move(surface);
+  prepared.material_pairs = std::move(plc.pairs);
   prepared.material_check = std::move(check);
 }
 
@@ -108,7 +118,8 @@ nlohmann::json repair_summary(const core::RepairReport& r) {
 
 // Reads the input; repairs, checks and seeds a triangle surface. A PLC file that brings its own
 // holes or regions keeps them: it is meshed as TetGen would mesh it.
-Prepared prepare(const core::cli::Args& args, const std::string& name, nlohmann::json& timing, core::cli::Report& report) {
+Prepared prepare(const core::cli::Args& args, const std::string& name, nlohmann::json& timing,
+                 core::cli::Report& report) {
   const std::string& input = args.input();
   const std::string ext = input == "-" ? ".ply" : formats::extension_of(input);
   if (ext != ".ply" && ext != ".poly" && ext != ".smesh")
@@ -193,6 +204,7 @@ core::TetgenParams tetgen_params(const core::cli::Args& args) {
   if (args.given("optimize")) params.optimize = args.get<int>("optimize");
   params.with_regions = args.flag("regions");
   params.is_verbose = args.verbose();
+  params.is_retried = !args.flag("no-retry");
   return params;
 }
 
@@ -224,15 +236,38 @@ nlohmann::json write_outputs(const core::cli::Args& args, const core::TetMesh& m
   return written;
 }
 
+// The tries TetGen failed before the one that made the mesh: in the report, and said on stderr,
+// since the mesh is not what the switches alone would have made.
+void report_retries(const core::TetgenResult& result, const std::string& name, core::cli::Report& report) {
+  nlohmann::json attempts = nlohmann::json::array();
+  for (const auto& a : result.failed_attempts)
+    attempts.push_back({{"switches", a.switches}, {"perturbation", a.perturbation}, {"failure", a.failure}});
+  attempts.push_back({{"switches", result.switches}, {"perturbation", result.perturbation}});
+  report.add("tetgen_attempts", attempts);
+  if (result.failed_attempts.empty()) return;
+  std::string how = "switches " + result.switches;
+  if (result.perturbation > 0)
+    how += " and the points moved by up to " + core::cli::format_number(result.perturbation, 3) + " mm";
+  core::log::warn("tetgen failed (" + result.failed_attempts[0].failure + "); meshed on try " +
+                  std::to_string(result.failed_attempts.size() + 1) + " with " + how + " (" + name + ")");
+}
+
 void run(const core::cli::Args& args, core::cli::Report& report) {
   const std::string name = args.input() == "-" ? "stdin" : args.input();
   const formats::MesherOutput out = formats::mesher_output(args.output());
   nlohmann::json timing;
   const Prepared prepared = prepare(args, name, timing, report);
-  core::TetgenResult result = core::tetrahedralize(prepared.plc, tetgen_params(args), name);
+  core::TetgenParams params = tetgen_params(args);
+  // A multi-material mesh always has regions inside: they orient and check its faces.
+  params.with_regions = params.with_regions || prepared.material_check.has_value();
+  core::TetgenResult result = core::tetrahedralize(prepared.plc, params, name);
   timing["tetgen"] = result.seconds;
+  report_retries(result, name, report);
   std::optional<core::MaterialFaces> material_faces;  // labels and orientation as vol2tet's
-  if (prepared.materials) material_faces = core::material_faces(result.mesh, *prepared.materials);
+  if (prepared.material_check) {
+    material_faces = core::material_faces(result.mesh, prepared.material_pairs);
+    if (!args.flag("regions")) result.mesh.n_tet_attributes = 0, result.mesh.tet_attributes.clear();
+  }
   const auto start = std::chrono::steady_clock::now();
   const nlohmann::json written = write_outputs(args, result.mesh, out, prepared.is_ply);
   timing["write"] = core::seconds_since(start);
@@ -267,7 +302,8 @@ void run(const core::cli::Args& args, core::cli::Report& report) {
       if (r.attribute == static_cast<double>(k) && k >= 1 && k <= prepared.region_volumes.size())
         j["enclosed_volume"] = prepared.region_volumes[k - 1];
       if (prepared.material_check)
-        if (const auto* m = prepared.material_check->find(static_cast<std::int32_t>(r.attribute)); m && r.attribute == m->label)
+        if (const auto* m = prepared.material_check->find(static_cast<std::int32_t>(r.attribute));
+            m && r.attribute == m->label)
           j["enclosed_volume"] = m->volume;
       per_region[core::cli::format_number(r.attribute, 17)] = j;
     }
@@ -279,18 +315,16 @@ void run(const core::cli::Args& args, core::cli::Report& report) {
     report.add("hole_seeds", prepared.hole_seeds);
     report.add("junction_edges", prepared.material_check->junction_edges);
     report.add("interface_faces", material_faces->interface_faces);
-    if (material_faces->is_checked) report.add("mismatched_faces", material_faces->mismatched_faces);
-    if (material_faces->mismatched_faces > 0 && material_faces->is_checked)
+    report.add("mismatched_faces", material_faces->mismatched_faces);
+    if (material_faces->mismatched_faces > 0)
       core::log::warn(std::to_string(material_faces->mismatched_faces) +
-                      " faces are not shared by exactly the tets of the two "
-                      "materials they separate (" +
-                      name + ")");
+                      " faces are not shared by exactly the tets of the two materials they separate (" + name + ")");
   }
   nlohmann::json phases = nlohmann::json::object();
   for (const auto& phase : result.phases) phases[phase.name] = phase.seconds;
   if (!result.phases.empty()) report.add("tetgen_phases", phases);
   report.add("timing", timing);
-  report.add("peak_memory_bytes", core::peak_memory_bytes());
+  report.add("peak_memory_bytes", std::max(core::peak_memory_bytes(), result.peak_memory_bytes));
   report.add("outputs", written);
 }
 

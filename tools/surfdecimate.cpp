@@ -74,7 +74,8 @@ core::DecimateParams params_from(const core::cli::Args& args) {
   if (args.given("max-error")) {
     params.max_error = args.get<double>("max-error");
     if (!(params.max_error > 0) || !std::isfinite(params.max_error)) {
-      throw core::UsageError("--max-error must be a positive length in mm, got " + core::cli::format_number(params.max_error));
+      throw core::UsageError("--max-error must be a positive length in mm, got " +
+                             core::cli::format_number(params.max_error));
     }
   }
   params.feature_angle = args.get<double>("feature-angle");
@@ -102,7 +103,8 @@ void run(const core::cli::Args& args, core::cli::Report& report) {
   if (core::is_multi_material(mesh)) materials_before = core::check_materials(mesh);
   try {
     if (materials_before)
-      guard = core::decimate_without_intersections(mesh, params, result, args.threads(), 6, args.progress("decimating"));
+      guard =
+          core::decimate_without_intersections(mesh, params, result, args.threads(), 6, args.progress("decimating"));
     else
       result = core::decimate(mesh, params, args.progress("decimating"));
   } catch (const core::Error& e) {
@@ -136,11 +138,7 @@ void run(const core::cli::Args& args, core::cli::Report& report) {
   report.add("topology_out", to_json(result.topology_out));
   if (materials_before) {
     report.add("materials", core::material_changes(*materials_before, core::check_materials(mesh)));
-    report.add("intersections", nlohmann::json{{"input_pairs", guard->input_pairs},
-                                               {"created_pairs", guard->created_pairs},
-                                               {"rounds", guard->rounds},
-                                               {"locked_vertices", guard->restored_vertices},
-                                               {"pairs_left", guard->pairs_left}});
+    report.add("intersections", core::to_json(*guard));
     if (guard->pairs_left > 0)
       core::log::warn(std::to_string(guard->pairs_left) + " intersecting pairs of faces are left (" + where + ")");
   }

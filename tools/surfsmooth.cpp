@@ -2,8 +2,8 @@
 // non-shrinking Taubin, HC and windowed-sinc smoothers).
 
 #include <chrono>
-#include <optional>
 #include <ctime>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,8 +25,10 @@ core::cli::Spec spec() {
               "laplace (vtkSmoothPolyDataFilter), taubin (lambda/mu), hc (Vollmer's HC-Laplacian) or sinc "
               "(vtkWindowedSincPolyDataFilter)",
               core::cli::one_of({"laplace", "taubin", "hc", "sinc"}))
-      .option("iterations", 10, "smoothing steps (sinc: the filter's degree; its default is 20)", core::cli::at_least(1))
-      .option("lambda", 0.01, "laplace: relaxation factor per step; taubin: its positive factor (default 0.33, Taubin 1995)",
+      .option("iterations", 10, "smoothing steps (sinc: the filter's degree; its default is 20)",
+              core::cli::at_least(1))
+      .option("lambda", 0.01,
+              "laplace: relaxation factor per step; taubin: its positive factor (default 0.33, Taubin 1995)",
               core::cli::in_range(0.0, 1.0))
       .option("mu", 0.0, "taubin: negative factor, below -lambda (0 = from --pass-band)")
       .option("pass-band", 0.1, "taubin: k_pb = 1/lambda + 1/mu, in (0, 1/lambda); sinc: pass band, in (0, 2)",
@@ -162,25 +164,21 @@ void run(const core::cli::Args& args, core::cli::Report& report) {
   if (result.is_closed) {
     volume["before"] = result.volume_before;
     volume["after"] = result.volume_after;
-    volume["change_percent"] = result.volume_before != 0
-                                   ? 100.0 * (result.volume_after - result.volume_before) / result.volume_before
-                                   : 0.0;
+    volume["change_percent"] =
+        result.volume_before != 0 ? 100.0 * (result.volume_after - result.volume_before) / result.volume_before : 0.0;
     volume["collapsed_shells"] = result.collapsed_shells;
   }
   report.add("volume", volume);
   if (result.collapsed_shells > 0)
-    core::log::warn(std::to_string(result.collapsed_shells) + " closed shell" + (result.collapsed_shells == 1 ? "" : "s") +
-                    " collapsed or turned inside out: islands of a few voxels, which volseg --min-component removes first");
-  report.add("displacement", nlohmann::json{{"max", result.max_displacement},
-                                            {"mean", result.mean_displacement},
-                                            {"clamped", result.clamped}});
+    core::log::warn(
+        std::to_string(result.collapsed_shells) + " closed shell" + (result.collapsed_shells == 1 ? "" : "s") +
+        " collapsed or turned inside out: islands of a few voxels, which volseg --min-component removes first");
+  report.add("displacement",
+             nlohmann::json{
+                 {"max", result.max_displacement}, {"mean", result.mean_displacement}, {"clamped", result.clamped}});
   if (materials_before) {
     report.add("materials", core::material_changes(*materials_before, core::check_materials(mesh)));
-    report.add("intersections", nlohmann::json{{"input_pairs", guard->input_pairs},
-                                               {"created_pairs", guard->created_pairs},
-                                               {"rounds", guard->rounds},
-                                               {"restored_vertices", guard->restored_vertices},
-                                               {"pairs_left", guard->pairs_left}});
+    report.add("intersections", core::to_json(*guard));
   }
   report.add("seconds_smoothing", smoothing.count());
   report.add("cpu_seconds_smoothing", cpu_seconds);

@@ -7,6 +7,15 @@
 #include "libcore/surface/self_intersections.h"
 
 namespace core {
+
+nlohmann::json to_json(const IntersectionGuard& guard) {
+  return {{"input_pairs", guard.input_pairs},
+          {"created_pairs", guard.created_pairs},
+          {"rounds", guard.rounds},
+          {"undone_vertices", guard.undone_vertices},
+          {"pairs_left", guard.pairs_left}};
+}
+
 namespace {
 
 std::vector<std::array<int, 2>> intersecting_pairs(const SurfaceMesh& mesh, int threads) {
@@ -65,7 +74,7 @@ IntersectionGuard restore_intersecting(SurfaceMesh& mesh, const std::vector<Vec3
           restored += is_restored[i] ? 0 : 1;
           is_restored[i] = 1;
         }
-    guard.restored_vertices += restored;
+    guard.undone_vertices += restored;
     // Every corner already back and the pair still there: the input's own positions intersect
     // (cannot happen for a new pair), so stop rather than loop.
     if (restored == 0) break;
@@ -73,8 +82,9 @@ IntersectionGuard restore_intersecting(SurfaceMesh& mesh, const std::vector<Vec3
   return guard;
 }
 
-IntersectionGuard decimate_without_intersections(SurfaceMesh& mesh, const DecimateParams& params, DecimateResult& result,
-                                                 int threads, int max_rounds, Progress progress) {
+IntersectionGuard decimate_without_intersections(SurfaceMesh& mesh, const DecimateParams& params,
+                                                 DecimateResult& result, int threads, int max_rounds,
+                                                 Progress progress) {
   IntersectionGuard guard;
   const SurfaceMesh input = mesh;
   guard.input_pairs = intersecting_pairs(input, threads).size();
@@ -96,8 +106,9 @@ IntersectionGuard decimate_without_intersections(SurfaceMesh& mesh, const Decima
     for (const auto& pair : pairs)
       for (const int f : pair) {
         const auto& t = mesh.triangles[static_cast<std::size_t>(f)];
-        centres.push_back((1.0 / 3) * (mesh.points[static_cast<std::size_t>(t[0])] + mesh.points[static_cast<std::size_t>(t[1])] +
-                                       mesh.points[static_cast<std::size_t>(t[2])]));
+        centres.push_back((1.0 / 3) *
+                          (mesh.points[static_cast<std::size_t>(t[0])] + mesh.points[static_cast<std::size_t>(t[1])] +
+                           mesh.points[static_cast<std::size_t>(t[2])]));
       }
     const double radius = step * std::pow(2.0, round);
     for (std::size_t v = 0; v < input.points.size(); ++v) {
@@ -105,7 +116,7 @@ IntersectionGuard decimate_without_intersections(SurfaceMesh& mesh, const Decima
       for (const Vec3& c : centres)
         if (squared_norm(input.points[v] - c) <= radius * radius) {
           locked.locked[v] = 1;
-          ++guard.restored_vertices;
+          ++guard.undone_vertices;
           break;
         }
     }

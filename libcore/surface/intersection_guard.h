@@ -14,6 +14,8 @@
 #include <cstddef>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "libcore/cli/progress.h"
 #include "libcore/geometry/vec3.h"
 #include "libcore/surface/decimate.h"
@@ -22,12 +24,16 @@
 namespace core {
 
 struct IntersectionGuard {
-  std::size_t input_pairs = 0;       //!< intersecting pairs of the input
-  std::size_t created_pairs = 0;     //!< new pairs the step made at first
-  std::size_t rounds = 0;            //!< undo rounds run
-  std::size_t restored_vertices = 0;  //!< smoothing: vertices put back; decimation: input vertices locked
-  std::size_t pairs_left = 0;        //!< new pairs still there at the end (0 unless max_rounds stopped it)
+  std::size_t input_pairs = 0;    //!< intersecting pairs of the input
+  std::size_t created_pairs = 0;  //!< new pairs the step made at first
+  std::size_t rounds = 0;         //!< undo rounds run
+  //! vertices where the step was undone: put back (smoothing), or locked in the input (decimation)
+  std::size_t undone_vertices = 0;
+  std::size_t pairs_left = 0;  //!< new pairs still there at the end (0 unless max_rounds stopped it)
 };
+
+//! \brief The guard's counts as the tools report them (their `intersections` block).
+nlohmann::json to_json(const IntersectionGuard& guard);
 
 //! \brief Puts back to `before` the vertices of every pair of faces of `mesh` that intersect now and
 //!   did not with the points `before` (see the file comment).
@@ -36,7 +42,8 @@ IntersectionGuard restore_intersecting(SurfaceMesh& mesh, const std::vector<Vec3
 
 //! \brief decimate(), undone where it made faces intersect (see the file comment); `result` is
 //!   the last run's.
-IntersectionGuard decimate_without_intersections(SurfaceMesh& mesh, const DecimateParams& params, DecimateResult& result,
-                                                 int threads = 1, int max_rounds = 6, Progress progress = {});
+IntersectionGuard decimate_without_intersections(SurfaceMesh& mesh, const DecimateParams& params,
+                                                 DecimateResult& result, int threads = 1, int max_rounds = 6,
+                                                 Progress progress = {});
 
 }  // namespace core

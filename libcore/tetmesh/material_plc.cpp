@@ -130,10 +130,14 @@ MaterialPlc material_plc(const SurfaceMesh& mesh, const MaterialCheck& check, co
   plc.has_facet_markers = true;
   plc.facets.resize(mesh.triangles.size());
   double edge_sum = 0;
+  std::map<MaterialPair, int> marker_of;
   for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
     const auto& t = mesh.triangles[f];
     plc.facets[f].polygons = {{t[0], t[1], t[2]}};
-    plc.facets[f].marker = static_cast<int>(f) + 1;
+    const MaterialPair pair = {mesh.region[f], mesh.region2[f]};
+    const auto [it, is_new] = marker_of.try_emplace(pair, static_cast<int>(result.pairs.size()) + 1);
+    if (is_new) result.pairs.push_back(pair);
+    plc.facets[f].marker = it->second;
     edge_sum += shape(mesh, f).longest_edge;
   }
   const double mean_edge = mesh.triangles.empty() ? 1 : edge_sum / static_cast<double>(mesh.triangles.size());
@@ -199,10 +203,9 @@ MaterialPlc material_plc(const SurfaceMesh& mesh, const MaterialCheck& check, co
   return result;
 }
 
-MaterialFaces material_faces(TetMesh& tets, const SurfaceMesh& surface) {
+MaterialFaces material_faces(TetMesh& tets, const std::vector<MaterialPair>& pairs) {
   MaterialFaces result;
   result.faces = tets.faces.size();
-  result.is_checked = tets.has_region();
   // The tets on each face, by its sorted corners.
   struct TetsOnFace {
     int first = -1, second = -1;
@@ -216,59 +219,57 @@ MaterialFaces material_faces(TetMesh& tets, const SurfaceMesh& surface) {
     std::sort(k.begin(), k.end());
     return k;
   };
-  if (result.is_checked) {
-    for (const auto& f : tets.faces) {
-      const auto k = sorted(f);
-      on_face[hash(k)].push_back({k, {}});
-    }
-    static constexpr int opposite[4][3] = {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}};
-    for (std::size_t t = 0; t < tets.tets.size(); ++t)
-      for (const auto& o : opposite) {
-        const auto k =
-            sorted({tets.tets[t][static_cast<std::size_t>(o[0])], tets.tets[t][static_cast<std::size_t>(o[1])],
-                    tets.tets[t][static_cast<std::size_t>(o[2])]});
-        const auto it = on_face.find(hash(k));
-        if (it == on_face.end()) continue;
-        for (auto& [key, on] : it->second)
-          if (key == k) (on.first < 0 ? on.first : on.second) = static_cast<int>(t);
-      }
+  on_face.reserve(tets.faces.size());
+  for (const auto& f : tets.faces) {
+    const auto k = sorted(f);
+    on_face[hash(k)].push_back({k, {}});
   }
+  static constexpr int opposite[4][3] = {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}};
+  for (std::size_t t = 0; t < tets.tets.size(); ++t)
+    for (const auto& o : opposite) {
+      const auto k = sorted({tets.tets[t][static_cast<std::size_t>(o[0])], tets.tets[t][static_cast<std::size_t>(o[1])],
+                             tets.tets[t][static_cast<std::size_t>(o[2])]});
+      const auto it = on_face.find(hash(k));
+      if (it == on_face.end()) continue;
+      for (auto& [key, on] : it->second)
+        if (key == k) (on.first < 0 ? on.first : on.second) = static_cast<int>(t);
+    }
+  const auto attribute = [&tets](int tet) {
+    return tet < 0 || !tets.has_region() ? -1.0 : tets.region(static_cast<std::size_t>(tet));
+  };
   for (std::size_t n = 0; n < tets.faces.size(); ++n) {
     const int marker = tets.face_marker.empty() ? 0 : tets.face_marker[n];
-    if (marker < 1 || static_cast<std::size_t>(marker) > surface.triangles.size()) {
+    if (marker < 1 || static_cast<std::size_t>(marker) > pairs.size()) {
       ++result.mismatched_faces;  // not on the surface: TetGen made it up
       continue;
     }
-    const auto f = static_cast<std::size_t>(marker - 1);
-    const std::int32_t region = surface.region[f], region2 = surface.region2[f];
-    const std::int32_t label = region2 == 0 ? region : std::max(region, region2);
-    if (region2 != 0) ++result.interface_faces;
-    // The surface face points from region to region2; the tet face's normal
-    // goes into `label`.
-    const auto& t = surface.triangles[f];
-    const Vec3 normal =
-        cross(surface.points[static_cast<std::size_t>(t[1])] - surface.points[static_cast<std::size_t>(t[0])],
-              surface.points[static_cast<std::size_t>(t[2])] - surface.points[static_cast<std::size_t>(t[0])]);
-    const Vec3 into = label == region ? -1.0 * normal : normal;
+    const auto [region, region2] = pairs[static_cast<std::size_t>(marker - 1)];
+    const std::int32_t label = std::max(region, region2);
+    const bool is_outer = region == 0 || region2 == 0;
+    if (!is_outer) ++result.interface_faces;
+    tets.face_marker[n] = label;
     auto& face = tets.faces[n];
+    TetsOnFace on;
+    for (const auto& [key, o] : on_face[hash(sorted(face))])
+      if (key == sorted(face)) on = o;
+    const double a1 = attribute(on.first), a2 = attribute(on.second);
+    const std::int32_t other = std::min(region, region2);  // 0 outside: a filled cavity's tets have attribute 0
+    const bool is_pair = on.second >= 0 && ((a1 == label && a2 == other) || (a1 == other && a2 == label));
+    const bool is_alone = is_outer && on.first >= 0 && on.second < 0 && a1 == label;
+    if (!is_pair && !is_alone) {
+      ++result.mismatched_faces;
+      continue;
+    }
+    // The normal goes into the tet of `label`, towards its corner off the face.
+    const auto& tet = tets.tets[static_cast<std::size_t>(a1 == label ? on.first : on.second)];
+    int apex = tet[0];
+    for (const int v : tet)
+      if (v != face[0] && v != face[1] && v != face[2]) apex = v;
     const Vec3 a = tets.points[static_cast<std::size_t>(face[0])];
     if (dot(cross(tets.points[static_cast<std::size_t>(face[1])] - a,
                   tets.points[static_cast<std::size_t>(face[2])] - a),
-            into) < 0)
+            tets.points[static_cast<std::size_t>(apex)] - a) < 0)
       std::swap(face[1], face[2]);
-    tets.face_marker[n] = label;
-    if (!result.is_checked) continue;
-    const auto k = sorted(face);
-    TetsOnFace on;
-    for (const auto& [key, o] : on_face[hash(k)])
-      if (key == k) on = o;
-    const auto attribute = [&tets](int tet) { return tet < 0 ? -1.0 : tets.region(static_cast<std::size_t>(tet)); };
-    const double a1 = attribute(on.first), a2 = attribute(on.second);
-    // On the outer boundary, a filled cavity puts a tet of attribute 0 on the
-    // outside.
-    const bool is_pair = on.second >= 0 && ((a1 == region && a2 == region2) || (a1 == region2 && a2 == region));
-    const bool is_right = region2 == 0 ? ((on.second < 0 && a1 == region) || is_pair) : is_pair;
-    if (!is_right) ++result.mismatched_faces;
   }
   return result;
 }

@@ -15,6 +15,7 @@
 //! lengths on when it meets none close by), so nothing separates it from that
 //! face's side: it is inside the material whatever the shape.
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -28,15 +29,25 @@
 namespace core {
 
 struct MaterialPlcOptions {
-  bool with_regions = false;   //!< a region seed per material sheet, attribute = label
+  //! a region seed per material sheet, attribute = label; material_faces()
+  //! needs them to orient the faces
+  bool with_regions = true;
   bool fill_cavities = false;  //!< cavities of the outside are meshed (no hole seeds)
 };
 
+//! The two labels of an interface, as the surface's faces name them: region on
+//! the side their normals leave, region2 on the side they point into.
+using MaterialPair = std::array<std::int32_t, 2>;
+
 struct MaterialPlc {
-  //! One single-triangle facet per face, in order, with marker = face index + 1
-  //! so that TetGen's faces can be traced back to the surface's faces
-  //! (material_faces() puts labels back).
+  //! One single-triangle facet per face, in order, with marker = the index of
+  //! its (region, region2) pair in `pairs` + 1. Faces of one interface share a
+  //! marker so that TetGen merges their coplanar neighbours into one facet, as it
+  //! does on a single-material surface: a marker per face would make every edge
+  //! a segment, and TetGen's refinement then protects each of them (on the
+  //! frog's 15 tissues it never finished). material_faces() puts labels back.
   Plc plc;
+  std::vector<MaterialPair> pairs;  //!< in order of first appearance
   std::size_t region_seeds = 0, hole_seeds = 0;
 };
 
@@ -50,19 +61,17 @@ MaterialPlc material_plc(const SurfaceMesh& mesh, const MaterialCheck& check, co
 struct MaterialFaces {
   std::size_t faces = 0;            //!< TetGen's faces on the surface
   std::size_t interface_faces = 0;  //!< of them between two materials
-  //! Faces (with regions only) that are not a face of exactly the tets of the
-  //! two materials of their surface face (one tet of its material on the outer
-  //! boundary, two across an interface).
+  //! Faces that are not a face of exactly the tets of the two materials of
+  //! their pair (one tet of its material on the outer boundary, two across an
+  //! interface); their orientation is left as TetGen made it.
   std::size_t mismatched_faces = 0;
-  bool is_checked = false;  //!< the tets carry regions, so the faces were checked
 };
 
 //! \brief Makes `tets`' faces what vol2tet writes: marker = the larger label of
-//! the two sides (the
-//!   label on the outer boundary), the normal into that side; and checks them
-//!   against the tets' regions when they have some.
-//! \pre `tets` is TetGen's mesh of material_plc(surface, ...), faces with its
-//! facet markers
-MaterialFaces material_faces(TetMesh& tets, const SurfaceMesh& surface);
+//!   the two sides (the label on the outer boundary), the normal into the tet of
+//!   that label; and checks that the tets on each face are those of its pair.
+//! \pre `tets` is TetGen's mesh of material_plc(...) with regions, faces with
+//!   its facet markers; `pairs` is that PLC's
+MaterialFaces material_faces(TetMesh& tets, const std::vector<MaterialPair>& pairs);
 
 }  // namespace core

@@ -19,6 +19,11 @@ struct TetgenParams {
   std::optional<int> optimize;         //!< appends O<level>: mesh optimization level, 0..9 (TetGen's default 2)
   bool with_regions = false;           //!< appends A: region attribute per tet from the PLC's regions
   bool is_verbose = false;             //!< TetGen's log goes to stderr while it runs
+  //! When TetGen fails (an internal check, a bug of TetGen's, or features it finds too close),
+  //! try again: with 'M' (no merging of coplanar facets), with the points moved by a tiny
+  //! deterministic perturbation, with 'Y' (no Steiner points on the boundary), then with all of
+  //! them; the first that succeeds is the result (tetrahedralize.h)
+  bool is_retried = true;
 };
 
 //! \brief The switch string TetGen runs with: 'p' first (the input is always a PLC), the given

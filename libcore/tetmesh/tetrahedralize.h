@@ -4,8 +4,13 @@
 //!
 //! TetGen's log (its printf output) never reaches stdout: it is captured while TetGen runs, copied
 //! to stderr as it comes when params.is_verbose, and parsed for the time of each phase and the
-//! Steiner point counts. TetGen's failures (it throws an int code in library mode) become
-//! ProcessingError with the reason in words. TetGen runs with its log on (no 'Q' is added) because
+//! Steiner point counts.
+//!
+//! TetGen runs in a child process: Debian's libtet is built with assertions on, and a failed one
+//! (a TetGen bug on some surfaces: the frog's heart decimated by 0.8 is one) would otherwise end
+//! the tool. A failed run (an assertion, a crash, or an error code TetGen throws in library mode)
+//! is tried again as TetgenParams::is_retried says; each failed try is in the result. When all
+//! fail, ProcessingError gives the first one's reason in words. TetGen runs with its log on (no 'Q' is added) because
 //! the log is the only place it gives its phase times and Steiner counts; printing it costs nothing
 //! measurable. A 'Q' in the switches is respected (no phases then).
 //!
@@ -30,17 +35,31 @@ struct TetgenPhase {
   double seconds = 0;
 };
 
+//! One try of TetGen: its switches and the size of the perturbation of the points (0: none).
+struct TetgenAttempt {
+  std::string switches;
+  double perturbation = 0;  //!< mm, the largest move along an axis
+  std::string failure;      //!< why it failed, in words; empty for the one that succeeded
+};
+
+//! The perturbation tried, as a fraction of the PLC's bounding-box diagonal: far above TetGen's
+//! tolerance (1e-8 of the box), far below any feature of a surface made from voxels.
+constexpr double kTetgenPerturbation = 1e-6;
+
 struct TetgenResult {
   //! 0-based. Tets as TetGen orders their corners (positive volume in TetMesh's convention); region
   //! attribute 0 with 'A'. Faces are TetGen's boundary faces (all faces with 'f') with their markers,
   //! oriented as TetGen writes them: their normals point into the mesh.
   TetMesh mesh;
-  std::string switches;             //!< what TetGen ran with (tetgen_switches())
-  std::vector<TetgenPhase> phases;  //!< in TetGen's order, "total_running" last; empty with 'Q'
-  double seconds = 0;               //!< wall time of the TetGen call
+  std::string switches;                        //!< what TetGen ran with (tetgen_switches(), plus a retry's)
+  double perturbation = 0;                     //!< of the points TetGen was given, mm (0 unless a retry moved them)
+  std::vector<TetgenAttempt> failed_attempts;  //!< the tries that failed before, in order
+  std::size_t peak_memory_bytes = 0;           //!< of TetGen's process
+  std::vector<TetgenPhase> phases;             //!< in TetGen's order, "total_running" last; empty with 'Q'
+  double seconds = 0;                          //!< wall time of the TetGen calls, the failed tries included
   //! Steiner points by kind, from TetGen's statistics; -1 when its log was silenced with 'Q'.
   long steiner_inside = -1, steiner_on_facets = -1, steiner_on_segments = -1;
-  std::string log;                  //!< TetGen's whole output
+  std::string log;  //!< TetGen's whole output
 };
 
 //! \brief Tetrahedralizes `plc` with TetGen: points, facets (polygons, facet holes, markers), volume
@@ -48,7 +67,7 @@ struct TetgenResult {
 //! \param name names the input in error messages
 //! \throw UsageError as tetgen_switches()
 //! \throw InputError when the PLC has no points, no facets, or a facet with an empty polygon
-//! \throw ProcessingError when TetGen fails, with its reason ("a self-intersection was detected",
+//! \throw ProcessingError when TetGen fails every try, with its first reason ("a self-intersection was detected",
 //!   "two very close input facets were detected", ...) and TetGen's own error line when it printed
 //!   one, or when it makes no tetrahedra
 //! \bug TetGen 1.5.0's terminatetetgen() frees the mesh before throwing, and the mesh's destructor

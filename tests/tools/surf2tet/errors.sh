@@ -41,8 +41,10 @@ expect_failure 2 '^surf2tet: error: shell 0 \(faces from 0\) is inside out.*\(in
 expect_failure 3 '^surf2tet: error: surface intersects itself: [0-9]+ pairs of faces intersect: faces [0-9]+ and [0-9]+ at \(.*\).*\(crossed\.ply\)$' \
   surf2tet crossed.ply -o out
 # without the check, TetGen's own failure comes back in words
-expect_failure 3 '^surf2tet: error: tetgen failed: a self-intersection of the input surface was detected \(crossed\.ply\)$' \
+expect_failure 3 '^surf2tet: error: tetgen failed: a self-intersection of the input surface was detected; 4 other tries \(other switches, a tiny perturbation of the points\) failed too \(crossed\.ply\)$' \
   surf2tet crossed.ply -o out --no-check
+expect_failure 3 '^surf2tet: error: tetgen failed: a self-intersection of the input surface was detected \(crossed\.ply\)$' \
+  surf2tet crossed.ply -o out --no-check --no-retry
 
 # output (4): nothing is left behind
 expect_failure 4 '^surf2tet: error: .*nowhere/out\.node' surf2tet cube.ply -o nowhere/out

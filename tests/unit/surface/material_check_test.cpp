@@ -88,8 +88,8 @@ TEST(IntersectionGuard, PutsBackOnlyTheVerticesOfNewPairs) {
   // Two triangles apart, a third far away; "smoothing" pushes triangle 0 through triangle 1 and
   // moves triangle 2 harmlessly.
   SurfaceMesh m;
-  m.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0},  {0.2, 0.2, 1}, {0.3, 0.2, -1}, {0.2, 0.3, 0.5},
-              {5, 5, 5}, {6, 5, 5}, {5, 6, 5}};
+  m.points = {{0, 0, 0},       {1, 0, 0}, {0, 1, 0}, {0.2, 0.2, 1}, {0.3, 0.2, -1},
+              {0.2, 0.3, 0.5}, {5, 5, 5}, {6, 5, 5}, {5, 6, 5}};
   m.triangles = {{0, 1, 2}, {3, 4, 5}, {6, 7, 8}};
   std::vector<core::Vec3> before = m.points;
   before[4] = {0.3, 0.2, 2};  // triangle 1 above triangle 0 before
@@ -101,8 +101,11 @@ TEST(IntersectionGuard, PutsBackOnlyTheVerticesOfNewPairs) {
   EXPECT_EQ(g.rounds, 1u);
   // Vertex 4 moved and is one of the pair's corners: put back; the far triangle keeps its move.
   EXPECT_EQ(m.points[4], before[4]);
-  EXPECT_EQ(g.restored_vertices, 1u);
+  EXPECT_EQ(g.undone_vertices, 1u);
   EXPECT_EQ(m.points[6], (core::Vec3{5, 5, 5.5}));
+  // The report block surfsmooth and surfdecimate both write.
+  EXPECT_EQ(core::to_json(g), nlohmann::json::parse(R"({"input_pairs": 0, "created_pairs": 1, "rounds": 1,
+                                                        "undone_vertices": 1, "pairs_left": 0})"));
 }
 
 }  // namespace

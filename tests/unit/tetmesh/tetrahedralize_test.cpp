@@ -22,7 +22,8 @@ core::SurfaceMesh reversed(core::SurfaceMesh m) {
   return m;
 }
 
-core::TetgenResult mesh_surface(const core::SurfaceMesh& surface, const std::string& switches, bool with_regions = false) {
+core::TetgenResult mesh_surface(const core::SurfaceMesh& surface, const std::string& switches,
+                                bool with_regions = false) {
   core::require_meshable_surface(surface, "test");
   const core::ShellNesting nesting = core::nest_shells(surface);
   core::SurfacePlcOptions options;
@@ -43,9 +44,10 @@ double polyhedron_volume(const core::SurfaceMesh& m) {
   const Vec3 o = m.points.front();
   for (const auto& t : m.triangles) {
     const Vec3 a = at(m.points, t[0]) - o, b = at(m.points, t[1]) - o, c = at(m.points, t[2]) - o;
-    six_v += static_cast<long double>(a.x) * (static_cast<long double>(b.y) * c.z - static_cast<long double>(b.z) * c.y) -
-             static_cast<long double>(a.y) * (static_cast<long double>(b.x) * c.z - static_cast<long double>(b.z) * c.x) +
-             static_cast<long double>(a.z) * (static_cast<long double>(b.x) * c.y - static_cast<long double>(b.y) * c.x);
+    six_v +=
+        static_cast<long double>(a.x) * (static_cast<long double>(b.y) * c.z - static_cast<long double>(b.z) * c.y) -
+        static_cast<long double>(a.y) * (static_cast<long double>(b.x) * c.z - static_cast<long double>(b.z) * c.x) +
+        static_cast<long double>(a.z) * (static_cast<long double>(b.x) * c.y - static_cast<long double>(b.y) * c.x);
   }
   return static_cast<double>(six_v / 6);
 }
@@ -103,8 +105,11 @@ void expect_boundary_refines_input(const core::TetMesh& mesh, const core::Surfac
                                    bool is_per_triangle) {
   std::vector<double> covered(surface.triangles.size(), 0.0);
   double input_area = 0, output_area = 0;
-  for (const auto& t : surface.triangles) input_area += area(at(surface.points, t[0]), at(surface.points, t[1]), at(surface.points, t[2]));
-  auto triangle = [&surface](std::size_t i, int k) { return at(surface.points, surface.triangles[i][static_cast<std::size_t>(k)]); };
+  for (const auto& t : surface.triangles)
+    input_area += area(at(surface.points, t[0]), at(surface.points, t[1]), at(surface.points, t[2]));
+  auto triangle = [&surface](std::size_t i, int k) {
+    return at(surface.points, surface.triangles[i][static_cast<std::size_t>(k)]);
+  };
   auto on_surface = [&](Vec3 q) {
     for (std::size_t i = 0; i < surface.triangles.size(); ++i)
       if (is_on_triangle(q, triangle(i, 0), triangle(i, 1), triangle(i, 2), tolerance)) return true;
@@ -116,7 +121,8 @@ void expect_boundary_refines_input(const core::TetMesh& mesh, const core::Surfac
     const double a = area(p[0], p[1], p[2]);
     output_area += a;
     if (!is_per_triangle) {
-      unplaced += !(on_surface(p[0]) && on_surface(p[1]) && on_surface(p[2]) && on_surface((1.0 / 3) * (p[0] + p[1] + p[2])));
+      unplaced +=
+          !(on_surface(p[0]) && on_surface(p[1]) && on_surface(p[2]) && on_surface((1.0 / 3) * (p[0] + p[1] + p[2])));
       continue;
     }
     bool is_placed = false;
@@ -164,7 +170,8 @@ std::size_t expect_radius_edge_guarantee(const core::TetMesh& mesh, double bound
     std::array<int, 2> edge{};
     for (int i = 0; i < 4; ++i)
       for (int j = i + 1; j < 4; ++j) {
-        const double l = core::norm(at(mesh.points, tet[static_cast<std::size_t>(i)]) - at(mesh.points, tet[static_cast<std::size_t>(j)]));
+        const double l = core::norm(at(mesh.points, tet[static_cast<std::size_t>(i)]) -
+                                    at(mesh.points, tet[static_cast<std::size_t>(j)]));
         if (l < shortest) {
           shortest = l;
           edge = {tet[static_cast<std::size_t>(i)], tet[static_cast<std::size_t>(j)]};
@@ -296,11 +303,15 @@ TEST(Tetrahedralize, CavityStaysEmpty) {
   EXPECT_NEAR(tet_volume_sum(r.mesh), expected, 1e-9 * expected);
   // No tet inside the inner sphere: every centroid lies beyond at least one of its face planes.
   for (const auto& tet : r.mesh.tets) {
-    const Vec3 c = 0.25 * (at(r.mesh.points, tet[0]) + at(r.mesh.points, tet[1]) + at(r.mesh.points, tet[2]) + at(r.mesh.points, tet[3]));
+    const Vec3 c = 0.25 * (at(r.mesh.points, tet[0]) + at(r.mesh.points, tet[1]) + at(r.mesh.points, tet[2]) +
+                           at(r.mesh.points, tet[3]));
     bool is_outside_inner = false;
     for (const auto& t : inner.triangles) {
       const Vec3 a = at(inner.points, t[0]), b = at(inner.points, t[1]), d = at(inner.points, t[2]);
-      if (core::dot(c - a, core::cross(b - a, d - a)) > 0) { is_outside_inner = true; break; }
+      if (core::dot(c - a, core::cross(b - a, d - a)) > 0) {
+        is_outside_inner = true;
+        break;
+      }
     }
     ASSERT_TRUE(is_outside_inner);
   }
@@ -347,16 +358,49 @@ TEST(Tetrahedralize, TetgenFailureBecomesAProcessingErrorInWords) {
   for (const auto& t : crossed.triangles) plc.facets.push_back({{{t[0], t[1], t[2]}}, {}, 0});
   core::TetgenParams params;
   params.switches = "pq1.414";
-  try {
-    core::tetrahedralize(plc, params, "crossed.ply");
-    ADD_FAILURE() << "TetGen accepted a self-intersecting surface";
-  } catch (const core::ProcessingError& e) {
-    EXPECT_NE(e.message().find("tetgen failed: a self-intersection"), std::string::npos) << e.message();
-    EXPECT_EQ(e.where().path, "crossed.ply");
+  for (const bool is_retried : {false, true}) {
+    params.is_retried = is_retried;
+    try {
+      core::tetrahedralize(plc, params, "crossed.ply");
+      ADD_FAILURE() << "TetGen accepted a self-intersecting surface";
+    } catch (const core::ProcessingError& e) {
+      EXPECT_EQ(e.message().find("tetgen failed: a self-intersection"), 0u) << e.message();
+      // No retry makes a real intersection go away: every one is tried, and said.
+      if (is_retried)
+        EXPECT_NE(e.message().find("; 4 other tries"), std::string::npos) << e.message();
+      else
+        EXPECT_EQ(e.message().find("other tries"), std::string::npos) << e.message();
+      EXPECT_EQ(e.where().path, "crossed.ply");
+    }
   }
   // TetGen is usable again afterwards.
   const core::TetgenResult r = mesh_surface(test::cube(10.0), "pY");
   EXPECT_EQ(r.mesh.n_points(), 8u);
+  ASSERT_EQ(r.failed_attempts.size(), 0u);
+  EXPECT_EQ(r.perturbation, 0.0);
+}
+
+TEST(Tetrahedralize, AFailedTryIsTriedAgainUntilOneSucceeds) {
+  // TetGen's tolerance made coarse (-T0.1, a tenth of the box): it merges the sphere's facets
+  // and then finds features smaller than the tolerance (error 4); with 'M' (no merging), the
+  // second try, it meshes the sphere.
+  const core::SurfaceMesh sphere = test::icosphere(2, 5.0);
+  const core::TetgenResult r = mesh_surface(sphere, "pq1.414T0.1");
+  ASSERT_EQ(r.failed_attempts.size(), 1u);
+  EXPECT_EQ(r.failed_attempts[0].switches, "pq1.414T0.1z");
+  EXPECT_EQ(r.failed_attempts[0].failure, core::tetgen_error_words(4));
+  EXPECT_EQ(r.switches, "pq1.414T0.1zM");
+  EXPECT_EQ(r.perturbation, 0.0);
+  expect_positive_tets(r.mesh);
+  const double volume = polyhedron_volume(sphere);
+  EXPECT_NEAR(tet_volume_sum(r.mesh), volume, 1e-9 * volume);
+  // Without retries the first failure is the answer.
+  core::require_meshable_surface(sphere, "test");
+  core::TetgenParams params;
+  params.switches = "pq1.414T0.1";
+  params.is_retried = false;
+  const core::SurfacePlc plc = core::surface_to_plc(sphere, core::nest_shells(sphere), {});
+  EXPECT_THROW(core::tetrahedralize(plc.plc, params, "test"), core::ProcessingError);
 }
 
 TEST(Tetrahedralize, SurfaceCheckNamesTheDefects) {

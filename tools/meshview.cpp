@@ -35,8 +35,8 @@ core::cli::Spec spec() {
                 "clip plane: x, y or z, or NX,NY,NZ, optionally "
                 "@POSITION in mm (default: the centre)")
       .optional("colour",
-                "colour of the clipped tets: region, min_dihedral, "
-                "max_dihedral, alpha, volume or a field")
+                "colour of the clipped tets: region, min_dihedral, max_dihedral, alpha, volume or a cell or point "
+                "array (a vector's name: its magnitude; NAME x|y|z: a component); point data colours the surface too")
       .optional("worst",
                 "show only the tets whose minimum dihedral angle "
                 "is below this (degrees)")
@@ -70,10 +70,12 @@ InputKind kind_of(const std::string& path) {
   return InputKind::volume;
 }
 
-std::vector<core::MeshField> mesh_fields(const std::vector<formats::CellField>& cells) {
+// The cell arrays (but the region) and the point data of a VTK mesh, as the page's fields.
+std::vector<core::MeshField> mesh_fields(const std::vector<formats::CellField>& cells, const core::TetMesh& mesh) {
   std::vector<core::MeshField> fields;
   for (const auto& c : cells)
     if (c.name != "region") fields.push_back({c.name, false, 1, c.values});
+  for (const core::PointField& p : mesh.point_fields) fields.push_back({p.name, true, p.components, p.values});
   return fields;
 }
 
@@ -194,7 +196,7 @@ void run(const core::cli::Args& args, core::cli::Report& report) {
           mesh.n_tet_attributes = 1;
           mesh.tet_attributes.assign(mesh.n_tets(), label_whole(input));
         }
-        scene.add_tet_mesh(mesh, mesh_fields(cells), input, args.progress("preparing " + input));
+        scene.add_tet_mesh(mesh, mesh_fields(cells, mesh), input, args.progress("preparing " + input));
         points += mesh.n_points();
         tets += mesh.n_tets();
         has_3d = true;

@@ -82,15 +82,47 @@ MV.Clip.prototype.select = function () {
   return Uint32Array.from(out);
 };
 
+// Point data colours the mesh's boundary too (a displacement is seen on the organ's surface, as in
+// ParaView); cell data lives inside the tets and colours only the tets the clip shows.
+MV.Clip.prototype.colourSurface = function (choice, field) {
+  var key = field && field.isPoint ? choice.id : 'region';
+  if (this.surfaceColouredBy === key) return;
+  this.surfaceColouredBy = key;
+  var attribute = null;
+  if (key !== 'region') {
+    var n = field.values.length, span = field.hi > field.lo ? field.hi - field.lo : 1;
+    var colours = new Float32Array(3 * n), rgb = [0, 0, 0];
+    for (var p = 0; p < n; p++) {
+      MV.colourMap((field.values[p] - field.lo) / span, rgb);
+      colours[3 * p] = rgb[0]; colours[3 * p + 1] = rgb[1]; colours[3 * p + 2] = rgb[2];
+    }
+    attribute = new THREE.BufferAttribute(colours, 3);
+  }
+  this.view.regionMeshes.forEach(function (r) {
+    if (r.source.kind !== 'mesh' || r.source.index !== 0) return;
+    var material = r.mesh.material, rgb = MV.labelRgb(r.label);
+    if (attribute) r.mesh.geometry.setAttribute('color', attribute);
+    else r.mesh.geometry.deleteAttribute('color');
+    material.vertexColors = attribute ? THREE.VertexColors : THREE.NoColors;
+    if (attribute) material.color.setRGB(1, 1, 1);
+    else material.color.setRGB(rgb[0] / 255, rgb[1] / 255, rgb[2] / 255);
+    material.needsUpdate = true;
+  });
+};
+
 MV.Clip.prototype.update = function (choices) {
   if (this.object) {
     this.view.scene.remove(this.object);
     this.object.geometry.dispose();
     this.object = null;
   }
+  var choice = choices.filter(function (c) { return c.id === this.colourBy; }, this)[0] || choices[0];
+  var field = choice.id === 'region' ? null : this.scalars(choice);
+  this.colourSurface(choice, field);
   if (!this.enabled) {
     this.view.setClipping([], false);
-    MV.showColourBar(null);
+    if (field && field.isPoint) MV.showColourBar(choice.name, field.lo, field.hi);
+    else MV.showColourBar(null);
     this.shown = new Uint32Array(0);
     return;
   }
@@ -102,8 +134,6 @@ MV.Clip.prototype.update = function (choices) {
   var T = this.tets(), P = this.points(), R = this.regions();
   var faces = [[0, 2, 1], [0, 1, 3], [1, 2, 3], [0, 3, 2]];
   var position = new Float32Array(ids.length * 36), colour = new Float32Array(ids.length * 36);
-  var choice = choices.filter(function (c) { return c.id === this.colourBy; }, this)[0] || choices[0];
-  var field = choice.id === 'region' ? null : this.scalars(choice);
   var span = field ? (field.hi > field.lo ? field.hi - field.lo : 1) : 1;
   var rgb = [0, 0, 0], at = 0;
   for (var i = 0; i < ids.length; i++) {
@@ -150,10 +180,39 @@ MV.Clip.prototype.describe = function (t) {
     lines.push(m.name + ' ' + MV.formatNumber(MV.measureValues(m)[t]) + (units[m.name] || ''));
   });
   this.mesh.fields.forEach(function (f) {
-    if (f.association !== 'cell') return;
     var v = MV.measureValues(f), k = f.components, parts = [];
-    for (var c = 0; c < k; c++) parts.push(MV.formatNumber(v[t * k + c]));
-    lines.push(f.name + ' ' + parts.join(' '));
+    if (f.association === 'cell') {
+      for (var c = 0; c < k; c++) parts.push(MV.formatNumber(v[t * k + c]));
+      lines.push(f.name + ' ' + parts.join(' '));
+      return;
+    }
+    var mean = [];
+    for (var d = 0; d < k; d++) {
+      mean[d] = 0;
+      for (var q = 0; q < 4; q++) mean[d] += v[T[4 * t + q] * k + d] / 4;
+    }
+    lines.push(MV.fieldText(f.name, mean) + ' (mean of its points)');
+  });
+  return lines.join('\n');
+};
+
+// A field's value as text: its components, and for a vector its magnitude.
+MV.fieldText = function (name, value) {
+  var text = name + ' ' + value.map(MV.formatNumber).join(' ');
+  if (value.length > 1) text += '  |' + name + '| ' + MV.formatNumber(Math.hypot.apply(null, value));
+  return text;
+};
+
+// The point fields at a point of boundary triangle (a, b, c), interpolated linearly, as lines of text.
+MV.Clip.prototype.describeAt = function (a, b, c, at) {
+  var P = this.points(), lines = [];
+  var corner = function (i) { return new THREE.Vector3(P[3 * i], P[3 * i + 1], P[3 * i + 2]); };
+  var w = THREE.Triangle.getBarycoord(at, corner(a), corner(b), corner(c), new THREE.Vector3());
+  this.mesh.fields.forEach(function (f) {
+    if (f.association !== 'point') return;
+    var v = MV.measureValues(f), k = f.components, value = [];
+    for (var d = 0; d < k; d++) value.push(w.x * v[a * k + d] + w.y * v[b * k + d] + w.z * v[c * k + d]);
+    lines.push(MV.fieldText(f.name, value) + ' (at the point)');
   });
   return lines.join('\n');
 };

@@ -49,9 +49,11 @@ MV.showColourBar = function (name, lo, hi) {
   var bar = document.getElementById('colourbar');
   if (name === null) {
     bar.hidden = true;
+    MV.colourBar = null;
     return;
   }
   bar.hidden = false;
+  MV.colourBar = { name: name, min: lo, max: hi };
   var canvas = document.getElementById('colourbar-ramp');
   var ctx = canvas.getContext('2d');
   var c = [0, 0, 0];

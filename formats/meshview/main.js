@@ -301,7 +301,10 @@ MV.applyParameters = function (app, p) {
 MV.applyClipParameters = function (app, p) {
   if (app.clip) {
     if (p.colour !== undefined) {
-      var id = p.colour === 'region' ? 'region' : app.choices.filter(function (c) { return c.name === p.colour || c.id === p.colour; }).map(function (c) { return c.id; })[0];
+      // a vector's name alone means its magnitude
+      var id = p.colour === 'region' ? 'region' : app.choices.filter(function (c) {
+        return c.name === p.colour || c.id === p.colour || c.id === 'field:' + p.colour + ':magnitude';
+      }).map(function (c) { return c.id; })[0];
       if (!id) throw new Error('colour: no measure or field named ' + p.colour);
       MV.byId('colour-by').value = id;
     }
@@ -313,6 +316,7 @@ MV.applyClipParameters = function (app, p) {
     }
     MV.setClipParameter(app, p.clip);
     if (app.clip.enabled) MV.readClipControlsKeepPosition(app);
+    else if (p.colour !== undefined) MV.readClipControls(app);  // point data colours the surface
     if (app.clipFromParameter && !app.clip.worst && p.direction === undefined) {
       // look at the cut face: from the side that was cut away
       var n = app.clip.normal, up = Math.abs(n[2]) > 0.9 ? [0, -1, 0] : [0, 0, 1];
@@ -453,7 +457,11 @@ MV.pick = function (app, x, y) {
     else {
       var m = app.v3.regionMeshes.filter(function (q) { return q.mesh === h.object; })[0];
       var t = m.triangleIds[h.faceIndex];
-      if (m.source.kind === 'mesh' && app.clip && m.source.index === 0) text = 'boundary triangle ' + t + '\n' + app.clip.describe(MV.array(m.source.boundaryTet)[t]);
+      if (m.source.kind === 'mesh' && app.clip && m.source.index === 0) {
+        text = 'boundary triangle ' + t + '\n' + app.clip.describe(MV.array(m.source.boundaryTet)[t]);
+        var at = app.clip.describeAt(h.face.a, h.face.b, h.face.c, h.point);
+        if (at) text += '\n' + at;
+      }
       else text = 'triangle ' + t + '  region ' + MV.regionName(m.label);
     }
     text += '\nat ' + [h.point.x, h.point.y, h.point.z].map(function (v) { return v.toFixed(2); }).join(', ') + ' mm';
@@ -500,6 +508,7 @@ MV.writeSummary = function (app) {
     };
   }
   if (app.lastPick) s.pick = app.lastPick;
+  if (MV.colourBar) s.colour_bar = MV.colourBar;
   s.notes = d.notes;
   s.timings = MV.timings;
   MV.byId('meshview-summary').textContent = JSON.stringify(s);

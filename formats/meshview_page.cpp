@@ -98,7 +98,8 @@ void write_meshview_page(const core::ViewScene& scene, const PageOptions& option
     for (std::size_t i = 0; i < arrays.size(); ++i) {
       if (arrays[i].is_deferred != deferred) continue;
       out << "<script type=\"application/octet-stream\" id=\"meshview-array-" << i << "\" data-type=\""
-          << core::name_of(arrays[i].type) << "\" data-count=\"" << arrays[i].count << "\">"
+          << core::name_of(arrays[i].type) << "\" data-count=\"" << arrays[i].count << "\""
+          << (arrays[i].encoding.empty() ? std::string() : " data-encoding=\"" + arrays[i].encoding + "\"") << ">"
           << core::base64_encode(arrays[i].bytes.data(), arrays[i].bytes.size()) << "</script>\n";
     }
   };

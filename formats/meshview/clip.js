@@ -172,9 +172,12 @@ MV.Clip.prototype.tetOfFace = function (faceIndex) { return this.shown[Math.floo
 
 // Everything known about tet t, as lines of text.
 MV.Clip.prototype.describe = function (t) {
-  var lines = ['tet ' + t + '  region ' + MV.regionName(this.regions()[t])];
-  var T = this.tets();
-  lines.push('points ' + [T[4 * t], T[4 * t + 1], T[4 * t + 2], T[4 * t + 3]].join(' '));
+  // a compact page numbers tets along a space-filling curve; its points keep the file's numbers
+  var compact = this.mesh.point_ids !== undefined, ids = compact ? MV.array(this.mesh.point_ids) : null;
+  var lines = ['tet ' + t + (compact ? ' (page order)' : '') + '  region ' + MV.regionName(this.regions()[t])];
+  var T = this.tets(), corners = [];
+  for (var k = 0; k < 4; k++) corners.push(compact ? ids[T[4 * t + k]] : T[4 * t + k]);
+  lines.push('points ' + corners.join(' '));
   var units = { min_dihedral: ' deg', max_dihedral: ' deg', volume: ' mm^3', alpha: '' };
   this.mesh.measures.forEach(function (m) {
     lines.push(m.name + ' ' + MV.formatNumber(MV.measureValues(m)[t]) + (units[m.name] || ''));

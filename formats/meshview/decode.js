@@ -14,7 +14,32 @@ MV.arrayTypes = {
   u8: Uint8Array, u16: Uint16Array, u32: Uint32Array, i16: Int16Array, i32: Int32Array, f32: Float32Array
 };
 
+// Varint-coded arrays of compact pages (libcore/view/view_scene.h): LEB128 numbers, each either
+// (largest index so far + 1 - index) for "first-use", or the zigzag-coded difference from the
+// value before for "delta".
+MV.decodeVarints = function (bytes, count, encoding, Type, id) {
+  var out = new Type(count), at = 0, n = bytes.length, top = -1, previous = 0, firstUse = encoding === 'first-use';
+  if (!firstUse && encoding !== 'delta') throw new Error('array ' + id + ': unknown encoding ' + encoding);
+  for (var i = 0; i < count; i++) {
+    var v = 0, scale = 1, b;
+    do {
+      if (at >= n) throw new Error('array ' + id + ' ends after ' + i + ' of ' + count + ' values');
+      b = bytes[at++];
+      v += (b & 127) * scale;
+      scale *= 128;
+    } while (b & 128);
+    var x = firstUse ? top + 1 - v : previous + (v % 2 ? -(v + 1) / 2 : v / 2);
+    if (x < 0) throw new Error('array ' + id + ': value ' + i + ' is negative');
+    out[i] = x;
+    if (x > top) top = x;
+    previous = x;
+  }
+  if (at !== n) throw new Error('array ' + id + ' has ' + (n - at) + ' bytes after its ' + count + ' values');
+  return out;
+};
+
 MV.decodeBase64 = function (text) {
+  if (Uint8Array.fromBase64) return Uint8Array.fromBase64(text);  // native, several times faster
   var binary = atob(text);
   var n = binary.length, bytes = new Uint8Array(n);
   for (var i = 0; i < n; i++) bytes[i] = binary.charCodeAt(i);
@@ -24,28 +49,25 @@ MV.decodeBase64 = function (text) {
 MV.arrayCache = {};
 
 // The arrays' elements, found when first asked for (a mesh's interior comes after the scripts and
-// exists only once the browser has read that far); their text moves into script memory when the
-// page is ready (MV.detachArrays), so that the document itself stays small.
+// exists only once the browser has read that far); they leave the document when the page is ready
+// (MV.detachArrays), so that the document itself stays small.
 MV.arrayElements = {};
 MV.arrayEntry = function (id) {
   if (!MV.arrayElements[id]) {
     var e = document.getElementById('meshview-array-' + id);
     if (!e) throw new Error('array ' + id + ' is missing from the page');
-    MV.arrayElements[id] = { type: e.dataset.type, count: Number(e.dataset.count), element: e, text: null };
+    MV.arrayElements[id] = {
+      type: e.dataset.type, count: Number(e.dataset.count), encoding: e.dataset.encoding || '', element: e
+    };
   }
   return MV.arrayElements[id];
 };
 
+// The elements leave the document but stay referenced here: their text is not copied (for the
+// frog, copying 100 MB of text took longer than drawing), and is read when first needed.
 MV.detachArrays = function () {
   Array.prototype.forEach.call(document.querySelectorAll('script[id^="meshview-array-"]'), function (e) {
-    MV.arrayEntry(e.id.substr(15));
-  });
-  Object.keys(MV.arrayElements).forEach(function (id) {
-    var a = MV.arrayElements[id];
-    if (!a.element) return;
-    if (!MV.arrayCache[id]) a.text = a.element.textContent;
-    a.element.remove();
-    a.element = null;
+    MV.arrayEntry(e.id.substr(15)).element.remove();
   });
 };
 
@@ -54,11 +76,15 @@ MV.array = function (id) {
   if (MV.arrayCache[id]) return MV.arrayCache[id];
   var a = MV.arrayEntry(id);
   var Type = MV.arrayTypes[a.type];
-  var bytes = MV.decodeBase64(a.element ? a.element.textContent : a.text);
-  if (bytes.length !== a.count * Type.BYTES_PER_ELEMENT)
-    throw new Error('array ' + id + ' has ' + bytes.length + ' bytes for ' + a.count + ' values');
-  var array = new Type(bytes.buffer, 0, a.count);
-  a.text = null;
+  var bytes = MV.decodeBase64(a.element.textContent), array;
+  if (a.encoding) {
+    array = MV.decodeVarints(bytes, a.count, a.encoding, Type, id);
+  } else {
+    if (bytes.length !== a.count * Type.BYTES_PER_ELEMENT)
+      throw new Error('array ' + id + ' has ' + bytes.length + ' bytes for ' + a.count + ' values');
+    array = new Type(bytes.buffer, 0, a.count);
+  }
+  a.element.textContent = '';  // decoded: its text is no longer needed
   MV.arrayCache[id] = array;
   return array;
 };

@@ -91,6 +91,7 @@ MV.start = function () {
 // parameters that need it, the scripted interaction, then the ready signal.
 MV.finish = function () {
   if (!MV.started) return;
+  MV.mark('interior');  // the parser has read the whole page
   try {
     var app = MV.app;
     MV.interiorReady = true;
@@ -536,8 +537,8 @@ MV.afterScript = function (app, p) {
     MV.pick(app, rr.left + q[0] * rr.width, rr.top + q[1] * rr.height);
   }
   MV.redraw(app);
-  MV.mark('ready');
   MV.detachArrays();
+  MV.mark('ready');
   MV.writeSummary(app);
   document.documentElement.setAttribute('data-meshview', 'ready');
 };

@@ -4,9 +4,11 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <stdexcept>
 
 #include "libcore/errors.h"
 #include "libcore/tetmesh/tet_quality.h"
+#include "libcore/view/spatial_order.h"
 #include "libcore/view/tet_boundary.h"
 
 namespace core {
@@ -103,6 +105,62 @@ std::pair<double, double> percentile_window(const std::vector<float>& values) {
 }
 
 }  // namespace
+
+namespace {
+
+void put_varint(std::vector<std::uint8_t>& bytes, std::uint64_t v) {
+  while (v >= 0x80) {
+    bytes.push_back(static_cast<std::uint8_t>(v | 0x80));
+    v >>= 7;
+  }
+  bytes.push_back(static_cast<std::uint8_t>(v));
+}
+
+std::vector<std::uint32_t> flat_indices(const std::vector<std::array<int, 4>>& tets) {
+  std::vector<std::uint32_t> flat;
+  flat.reserve(4 * tets.size());
+  for (const auto& t : tets)
+    for (int i : t) flat.push_back(static_cast<std::uint32_t>(i));
+  return flat;
+}
+
+std::vector<std::uint32_t> flat_indices(const std::vector<std::array<int, 3>>& triangles) {
+  std::vector<std::uint32_t> flat;
+  flat.reserve(3 * triangles.size());
+  for (const auto& t : triangles)
+    for (int i : t) flat.push_back(static_cast<std::uint32_t>(i));
+  return flat;
+}
+
+}  // namespace
+
+TypedArray encode_first_use(const std::vector<std::uint32_t>& indices) {
+  TypedArray array;
+  array.type = ArrayType::u32;
+  array.count = indices.size();
+  array.encoding = "first-use";
+  std::int64_t top = -1;
+  for (const std::uint32_t i : indices) {
+    if (static_cast<std::int64_t>(i) > top + 1) throw std::invalid_argument("index not numbered by first use");
+    put_varint(array.bytes, static_cast<std::uint64_t>(top + 1 - static_cast<std::int64_t>(i)));
+    top = std::max(top, static_cast<std::int64_t>(i));
+  }
+  return array;
+}
+
+TypedArray encode_delta(const std::vector<std::uint32_t>& values) {
+  TypedArray array;
+  array.type = ArrayType::u32;
+  array.count = values.size();
+  array.encoding = "delta";
+  std::int64_t previous = 0;
+  for (const std::uint32_t v : values) {
+    const std::int64_t d = static_cast<std::int64_t>(v) - previous;
+    put_varint(array.bytes, d >= 0 ? static_cast<std::uint64_t>(2 * d) : static_cast<std::uint64_t>(-2 * d - 1));
+    previous = v;
+  }
+  return array;
+}
 
 const char* name_of(ArrayType type) {
   switch (type) {
@@ -245,9 +303,41 @@ void ViewScene::add_surface(const SurfaceMesh& mesh, const std::string& name) {
   surfaces_.push_back(std::move(s));
 }
 
-void ViewScene::add_tet_mesh(const TetMesh& mesh, const std::vector<MeshField>& fields, const std::string& name,
+namespace {
+
+// The fields of the input mesh in the order of its renumbered copy.
+std::vector<MeshField> reordered(const std::vector<MeshField>& fields, const SpatialOrder& order) {
+  std::vector<MeshField> out;
+  for (const MeshField& field : fields) {
+    const std::vector<std::uint32_t>& old = field.is_point ? order.old_point : order.old_tet;
+    const auto k = static_cast<std::size_t>(std::max(1, field.components));
+    if (field.values.size() != old.size() * k) {
+      out.push_back(field);  // add_tet_mesh refuses it with its sizes
+      continue;
+    }
+    MeshField moved{field.name, field.is_point, field.components, {}};
+    moved.values.reserve(field.values.size());
+    for (const std::uint32_t i : old)
+      for (std::size_t c = 0; c < k; ++c) moved.values.push_back(field.values[i * k + c]);
+    out.push_back(std::move(moved));
+  }
+  return out;
+}
+
+}  // namespace
+
+void ViewScene::add_tet_mesh(const TetMesh& input, const std::vector<MeshField>& input_fields, const std::string& name,
                              Progress progress) {
-  if (mesh.tets.empty()) throw InputError("mesh has no tetrahedra", {name});
+  if (input.tets.empty()) throw InputError("mesh has no tetrahedra", {name});
+  for (const auto& t : input.tets)
+    for (int p : t)
+      if (p < 0 || static_cast<std::size_t>(p) >= input.n_points())
+        throw InputError("tet names point " + std::to_string(p) + " of " + std::to_string(input.n_points()), {name});
+  const bool is_compact = input.n_tets() > options_.compact_above_tets;
+  SpatialOrder order;
+  if (is_compact) order = spatially_ordered(input);
+  const TetMesh& mesh = is_compact ? order.mesh : input;
+  const std::vector<MeshField> fields = is_compact ? reordered(input_fields, order) : input_fields;
   const std::vector<int> labels = tet_labels(mesh);
   TetBoundary boundary = tet_boundary(mesh, labels);
   progress(0.3);
@@ -261,23 +351,27 @@ void ViewScene::add_tet_mesh(const TetMesh& mesh, const std::vector<MeshField>& 
 
   for (const Vec3& p : mesh.points) grow_bounds(p);
   for (int l : labels) ++counts_[l].tets;
-  const bool is_compact = mesh.n_tets() > options_.compact_above_tets;
   // Outside is -1 in the page (INT_MIN would make every label array 32 bits).
   for (int& o : boundary.other)
     if (o == outside_label) o = -1;
 
-  nlohmann::json m{{"name", name},
-                   {"n_points", mesh.n_points()},
-                   {"n_tets", mesh.n_tets()},
-                   {"points", add_array(points_array(mesh.points))},
-                   {"tets", add_array(index_array(mesh.tets), true)},
-                   {"region", add_labels(labels, true)},
-                   {"boundary",
-                    {{"triangles", add_array(index_array(boundary.triangles))},
-                     {"region", add_labels(boundary.region)},
-                     {"other", add_labels(boundary.other)},
-                     {"tet", add_array(typed(ArrayType::u32, boundary.tet.data(), boundary.tet.size()), true)}}},
-                   {"compact", is_compact}};
+  nlohmann::json m{
+      {"name", name},
+      {"n_points", mesh.n_points()},
+      {"n_tets", mesh.n_tets()},
+      {"points", add_array(points_array(mesh.points))},
+      {"tets", add_array(is_compact ? encode_first_use(flat_indices(mesh.tets)) : index_array(mesh.tets), true)},
+      {"region", add_labels(labels, true)},
+      {"boundary",
+       {{"triangles",
+         add_array(is_compact ? encode_delta(flat_indices(boundary.triangles)) : index_array(boundary.triangles))},
+        {"region", add_labels(boundary.region)},
+        {"other", add_labels(boundary.other)},
+        {"tet", add_array(is_compact ? encode_delta(boundary.tet)
+                                     : typed(ArrayType::u32, boundary.tet.data(), boundary.tet.size()),
+                          true)}}},
+      {"compact", is_compact}};
+  if (is_compact) m["point_ids"] = add_array(encode_delta(order.old_point), true);  // the file's numbers
   nlohmann::json measures = nlohmann::json::array();
   const std::pair<const char*, double TetMetrics::*> shipped[] = {{"min_dihedral", &TetMetrics::min_dihedral},
                                                                   {"max_dihedral", &TetMetrics::max_dihedral},
@@ -312,11 +406,10 @@ void ViewScene::add_tet_mesh(const TetMesh& mesh, const std::vector<MeshField>& 
   m["fields"] = std::move(shipped_fields);
   if (is_compact)
     notes_.push_back(name + ": " + std::to_string(mesh.n_tets()) +
-                     " tets, above the page's limit for full precision: "
-                     "measures are 16-bit fixed point over "
-                     "their range, and the interior tets are decoded only when "
-                     "a clip or threshold needs them "
-                     "(the boundary is complete)");
+                     " tets, above the page's limit for full size: every tet is here, in a compact encoding decoded "
+                     "when a clip or threshold first needs it; measures are 16-bit fixed point over their range "
+                     "(steps of 1/65535 of it); tets are numbered along a space-filling curve, points keep the "
+                     "file's numbers");
   meshes_.push_back(std::move(m));
   progress(1.0);
 }

@@ -30,7 +30,10 @@ const char* name_of(ArrayType type);
 struct TypedArray {
   ArrayType type = ArrayType::u8;
   std::vector<std::uint8_t> bytes;
-  std::size_t count = 0;  //!< elements
+  std::size_t count = 0;  //!< elements (once decoded)
+  //! How `bytes` hold the elements: "" as they are; "first-use" or "delta", LEB128 varints (see
+  //! encode_first_use and encode_delta), decoded by the page into `count` elements of `type`.
+  std::string encoding;
   //! Not needed for the first picture (a mesh's interior: tets, measures, fields): the page decodes
   //! it only when a clip or threshold needs it.
   bool is_deferred = false;
@@ -44,12 +47,20 @@ struct MeshField {
   std::vector<double> values;  //!< n x components
 };
 
+//! \brief Indices as varints of (largest index so far + 1 - index): 0 for a point used for the first
+//! time, small for one used recently. \pre every index is at most the largest before it + 1 (points
+//! numbered by first use, spatially_ordered)
+TypedArray encode_first_use(const std::vector<std::uint32_t>& indices);
+//! Values as varints of the zigzag-coded difference from the value before (the first from 0).
+TypedArray encode_delta(const std::vector<std::uint32_t>& values);
+
 struct SceneOptions {
   int threads = 1;
-  //! Meshes with more tets than this are shipped compactly: measures as 16-bit
-  //! fixed point over their range (the page says so) and the interior tets
-  //! decoded by the page only when a clip or threshold needs them. The boundary
-  //! is never reduced.
+  //! Meshes with more tets than this are shipped compactly (the page says so): tets along a
+  //! space-filling curve and points by first use (spatially_ordered), tets and boundary triangles
+  //! as varints, measures as 16-bit fixed point over their range; the file's point numbers are kept
+  //! for picks. Nothing is left out: the interior is decoded by the page only when a clip or
+  //! threshold needs it.
   std::size_t compact_above_tets = 1000000;
 };
 

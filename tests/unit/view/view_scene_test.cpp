@@ -99,20 +99,26 @@ TEST(ViewScene, TetMeasuresAreTetQualitys) {
     const auto& mesh = d["meshes"][0];
     EXPECT_EQ(mesh["compact"], limit == 1);
     EXPECT_EQ(d["notes"].size(), limit == 1 ? 1u : 0u);
+    // A compact page may reorder tets; the field moves with them and tells which file tet is which.
+    const auto stress = values_of<float>(scene.arrays()[mesh["fields"][0]["array"].get<int>()]);
+    ASSERT_EQ(stress.size(), 2u);
+    if (limit == 1000) {
+      EXPECT_EQ(stress, (std::vector<float>{1.5f, -2.f}));
+    }
     for (const auto& entry : mesh["measures"]) {
       for (std::size_t t = 0; t < 2; ++t) {
         const std::string name = entry["name"];
-        const double want = name == "min_dihedral"   ? expected[t].min_dihedral
-                            : name == "max_dihedral" ? expected[t].max_dihedral
-                            : name == "alpha"        ? expected[t].alpha
-                                                     : expected[t].volume;
+        const std::size_t f = stress[t] == 1.5f ? 0 : 1;
+        const double want = name == "min_dihedral"   ? expected[f].min_dihedral
+                            : name == "max_dihedral" ? expected[f].max_dihedral
+                            : name == "alpha"        ? expected[f].alpha
+                                                     : expected[f].volume;
         const double tolerance =
             entry.contains("scale") ? entry["scale"].get<double>() / 2 + 1e-12 : 1e-5 * std::fabs(want);
         EXPECT_NEAR(measure(entry, scene, t), want, tolerance) << name << " of tet " << t;
       }
     }
-    EXPECT_EQ(values_of<float>(scene.arrays()[mesh["fields"][0]["array"].get<int>()]),
-              (std::vector<float>{1.5f, -2.f}));
+    EXPECT_EQ(std::set<float>(stress.begin(), stress.end()), (std::set<float>{1.5f, -2.f}));
     EXPECT_EQ(d["regions"][0]["tets"], 1u);
     EXPECT_EQ(d["regions"][1]["label"], 5);
     // 7 triangles: 3 + 3 outer faces and the interface once

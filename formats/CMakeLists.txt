@@ -45,7 +45,7 @@ endif()
 set(MEDMESH_MESHVIEW_DIR ${CMAKE_CURRENT_SOURCE_DIR}/meshview)
 set(MEDMESH_MESHVIEW_JS ${MEDMESH_MESHVIEW_DIR}/decode.js ${MEDMESH_MESHVIEW_DIR}/colour.js
     ${MEDMESH_MESHVIEW_DIR}/view2d.js ${MEDMESH_MESHVIEW_DIR}/view3d.js ${MEDMESH_MESHVIEW_DIR}/clip.js
-    ${MEDMESH_MESHVIEW_DIR}/main.js)
+    ${MEDMESH_MESHVIEW_DIR}/measures.js ${MEDMESH_MESHVIEW_DIR}/main.js)
 # The scripts' lists travel to cmake -P with '|' between items: a ';' would reach the shell.
 string(REPLACE ";" "|" MEDMESH_MESHVIEW_PARTS "${MEDMESH_MESHVIEW_JS}")
 set(MEDMESH_MESHVIEW_BUNDLE ${CMAKE_CURRENT_BINARY_DIR}/meshview.js)

@@ -109,6 +109,10 @@ MV.decodeRuns = function (values, lengths, total) {
 // A measure or field as floats: fixed-point arrays are scaled back (value = offset + q * scale).
 MV.measureValues = function (entry) {
   if (entry.values) return entry.values;
+  if (entry.computed) {  // a compact page's measures (measures.js)
+    MV.computeMeasures(MV.description.meshes.filter(function (m) { return m.measures.indexOf(entry) >= 0; })[0]);
+    return entry.values;
+  }
   var raw = MV.array(entry.array);
   var values;
   if (entry.scale !== undefined) {

@@ -358,6 +358,8 @@ MV.setView = function (app, name) {
 };
 
 MV.redraw = function (app) {
+  var stage = MV.byId('stage').getBoundingClientRect();
+  MV.lastStageSize = stage.width + 'x' + stage.height;  // drawn at this size: no redraw on resize
   if (app.has3d) {
     app.v3.resize();
     app.v3.applyVisibility();
@@ -536,7 +538,10 @@ MV.afterScript = function (app, p) {
     var q = String(p.pick).split(',').map(Number), rr = MV.byId('canvas3d').getBoundingClientRect();
     MV.pick(app, rr.left + q[0] * rr.width, rr.top + q[1] * rr.height);
   }
-  MV.redraw(app);
+  // Toggles and drags drew as they happened; draw again only for what the parameters changed (a
+  // redraw of the frog's boundary is seconds of SwiftShader).
+  if (app.clip && app.clip.dirty) MV.redraw(app);
+  else MV.writeSummary(app);
   MV.detachArrays();
   MV.mark('ready');
   MV.writeSummary(app);

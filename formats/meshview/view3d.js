@@ -56,10 +56,13 @@ MV.View3d.prototype.addBoundary = function (points, triangles, region, other, so
     geometry.setIndex(new THREE.BufferAttribute(b.indices, 1));
     geometry.computeBoundingSphere();
     var rgb = MV.labelRgb(label);
+    // A tet mesh's boundary is oriented outward from each region (interfaces once per side), so
+    // its back faces are hidden until a clip opens it: culling them halves what SwiftShader
+    // rasterises for the frog. Surfaces from files may be open or inconsistently oriented.
     var material = new THREE.MeshPhongMaterial({
       color: new THREE.Color(rgb[0] / 255, rgb[1] / 255, rgb[2] / 255), flatShading: true,
-      specular: 0x000000, shininess: 0, side: THREE.DoubleSide, polygonOffset: true, polygonOffsetFactor: 1,
-      polygonOffsetUnits: 1
+      specular: 0x000000, shininess: 0, side: source.kind === 'mesh' ? THREE.FrontSide : THREE.DoubleSide,
+      polygonOffset: true, polygonOffsetFactor: 1, polygonOffsetUnits: 1
     });
     var mesh = new THREE.Mesh(geometry, material);
     var wire = new THREE.Mesh(geometry, new THREE.MeshBasicMaterial({ color: 0x202020, wireframe: true }));
@@ -107,6 +110,7 @@ MV.View3d.prototype.applyVisibility = function () {
 MV.View3d.prototype.setClipping = function (planes, translucent) {
   this.regionMeshes.forEach(function (r) {
     r.mesh.material.clippingPlanes = planes;
+    if (r.source.kind === 'mesh') r.mesh.material.side = planes.length || translucent ? THREE.DoubleSide : THREE.FrontSide;
     r.wire.material.clippingPlanes = planes;
     r.mesh.material.transparent = translucent;
     r.mesh.material.opacity = translucent ? 0.15 : 1;

@@ -67,23 +67,6 @@ TypedArray integer_array(const std::vector<int>& values) {
   return converted<std::int32_t>(ArrayType::i32, values);
 }
 
-// Values as 16-bit fixed point over [lo, hi]: value = lo + q * (hi - lo) /
-// 65535.
-nlohmann::json quantized(const std::vector<double>& values, TypedArray& array) {
-  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-  for (double v : values)
-    if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
-  if (!(lo <= hi)) lo = hi = 0;
-  const double step = hi > lo ? (hi - lo) / 65535.0 : 1.0;
-  std::vector<std::uint16_t> q(values.size());
-  for (std::size_t i = 0; i < values.size(); ++i) {
-    const double v = std::isfinite(values[i]) ? values[i] : (values[i] > 0 ? hi : lo);
-    q[i] = static_cast<std::uint16_t>(std::clamp(std::lround((v - lo) / step), 0L, 65535L));
-  }
-  array = typed(ArrayType::u16, q.data(), q.size());
-  return {{"offset", lo}, {"scale", step}};
-}
-
 nlohmann::json geometry_json(const GridGeometry& g) {
   return {{"size", g.size}, {"spacing", g.spacing}, {"origin", g.origin}, {"direction", g.direction}};
 }
@@ -341,12 +324,16 @@ void ViewScene::add_tet_mesh(const TetMesh& input, const std::vector<MeshField>&
   const std::vector<int> labels = tet_labels(mesh);
   TetBoundary boundary = tet_boundary(mesh, labels);
   progress(0.3);
+  // A compact page computes the measures itself, with tet_quality's formulas, when first needed:
+  // four numbers a tet were most of the frog's page.
   std::vector<TetMetrics> metrics;
-  QualityOptions quality;
-  quality.threads = options_.threads;
-  quality.per_tet = &metrics;
-  quality.with_face_angles = false;
-  measure_quality(mesh, quality);
+  if (!is_compact) {
+    QualityOptions quality;
+    quality.threads = options_.threads;
+    quality.per_tet = &metrics;
+    quality.with_face_angles = false;
+    measure_quality(mesh, quality);
+  }
   progress(0.8);
 
   for (const Vec3& p : mesh.points) grow_bounds(p);
@@ -378,14 +365,12 @@ void ViewScene::add_tet_mesh(const TetMesh& input, const std::vector<MeshField>&
                                                                   {"alpha", &TetMetrics::alpha},
                                                                   {"volume", &TetMetrics::volume}};
   for (const auto& [measure, member] : shipped) {
-    std::vector<double> values(metrics.size());
-    for (std::size_t t = 0; t < metrics.size(); ++t) values[t] = metrics[t].*member;
     nlohmann::json entry{{"name", measure}, {"association", "cell"}, {"components", 1}};
     if (is_compact) {
-      TypedArray array;
-      entry.update(quantized(values, array));
-      entry["array"] = add_array(std::move(array), true);
+      entry["computed"] = true;
     } else {
+      std::vector<double> values(metrics.size());
+      for (std::size_t t = 0; t < metrics.size(); ++t) values[t] = metrics[t].*member;
       entry["array"] = add_array(converted<float>(ArrayType::f32, values), true);
     }
     measures.push_back(std::move(entry));
@@ -407,9 +392,9 @@ void ViewScene::add_tet_mesh(const TetMesh& input, const std::vector<MeshField>&
   if (is_compact)
     notes_.push_back(name + ": " + std::to_string(mesh.n_tets()) +
                      " tets, above the page's limit for full size: every tet is here, in a compact encoding decoded "
-                     "when a clip or threshold first needs it; measures are 16-bit fixed point over their range "
-                     "(steps of 1/65535 of it); tets are numbered along a space-filling curve, points keep the "
-                     "file's numbers");
+                     "when a clip or threshold first needs it; the measures are computed by the page (tetquality's "
+                     "formulas, single-precision coordinates); tets are numbered along a space-filling curve, "
+                     "points keep the file's numbers");
   meshes_.push_back(std::move(m));
   progress(1.0);
 }

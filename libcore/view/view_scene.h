@@ -4,8 +4,8 @@
 //! images) plus a JSON description that names the arrays. Nothing here knows
 //! HTML; formats/meshview_page writes the page.
 //!
-//! Measures of tets are computed here (libcore/tetmesh/tet_quality), never in
-//! the page, so the page shows the numbers tetquality reports.
+//! Measures of tets are computed here (libcore/tetmesh/tet_quality), so the page shows
+//! the numbers tetquality reports; a compact page computes them itself, with the same formulas.
 
 #include <cstddef>
 #include <cstdint>
@@ -58,9 +58,9 @@ struct SceneOptions {
   int threads = 1;
   //! Meshes with more tets than this are shipped compactly (the page says so): tets along a
   //! space-filling curve and points by first use (spatially_ordered), tets and boundary triangles
-  //! as varints, measures as 16-bit fixed point over their range; the file's point numbers are kept
-  //! for picks. Nothing is left out: the interior is decoded by the page only when a clip or
-  //! threshold needs it.
+  //! as varints; measures not shipped ("computed": the page computes them with tet_quality's
+  //! formulas when first needed); the file's point numbers kept for picks. Nothing is left out:
+  //! the interior is decoded by the page only when a clip or threshold needs it.
   std::size_t compact_above_tets = 1000000;
 };
 

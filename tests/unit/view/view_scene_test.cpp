@@ -105,7 +105,13 @@ TEST(ViewScene, TetMeasuresAreTetQualitys) {
     if (limit == 1000) {
       EXPECT_EQ(stress, (std::vector<float>{1.5f, -2.f}));
     }
+    ASSERT_EQ(mesh["measures"].size(), 4u);
     for (const auto& entry : mesh["measures"]) {
+      if (limit == 1) {  // computed by the page (tests/tools/meshview/compact.sh compares them)
+        EXPECT_TRUE(entry["computed"].get<bool>());
+        EXPECT_FALSE(entry.contains("array"));
+        continue;
+      }
       for (std::size_t t = 0; t < 2; ++t) {
         const std::string name = entry["name"];
         const std::size_t f = stress[t] == 1.5f ? 0 : 1;

@@ -24,8 +24,8 @@ namespace formats {
 namespace {
 
 // ---------------------------------------------------------------------------------------------
-// Whole-file input. Parsing a buffer in memory with from_chars is several times faster than
-// iostream extraction, which matters for million-tet meshes.
+// Input in blocks. A file is read a block at a time into one buffer that the parser walks, so a
+// million-tet mesh costs its arrays and one block, not its text; from_chars parses in place.
 
 bool ends_with(const std::string& s, const char* suffix) {
   const std::size_t n = std::strlen(suffix);
@@ -38,42 +38,67 @@ std::string strip_suffix(const std::string& path, std::initializer_list<const ch
   return path;
 }
 
-//! Reads all of `path` into `text`. Returns false only when `is_optional` and the file does not
-//! exist; otherwise a failure throws InputError saying which file (`what`, e.g. ".ele file").
-bool load_file(const std::string& path, const std::string& what, std::string& text, bool is_optional = false) {
-  std::FILE* file = std::fopen(path.c_str(), "rb");
-  if (!file) {
-    if (is_optional && errno == ENOENT) return false;
-    throw core::InputError("cannot open " + what + ": " + std::strerror(errno), {path});
-  }
-  text.clear();
-  // A regular file is read straight into the string in one call; the loop below then only
-  // picks up what a pipe delivers or what was appended meanwhile.
-  if (std::fseek(file, 0, SEEK_END) == 0) {
-    const long size = std::ftell(file);
-    std::rewind(file);
-    if (size > 0) {
-      text.resize(static_cast<std::size_t>(size));
-      text.resize(std::fread(text.data(), 1, text.size(), file));
-    }
-  }
-  char buffer[1 << 16];
-  std::size_t got = 0;
-  while ((got = std::fread(buffer, 1, sizeof buffer, file)) > 0) text.append(buffer, got);
-  const bool has_failed = std::ferror(file) != 0;
-  const int error = errno;
-  std::fclose(file);
-  if (has_failed) throw core::InputError("cannot read " + what + ": " + std::strerror(error), {path});
-  return true;
-}
+//! Where a TetGen text comes from: a file or a stream.
+class ByteSource {
+ public:
+  virtual ~ByteSource() = default;
+  //! Reads up to `size` bytes into `data`; 0 at the end. \throw core::InputError if reading fails
+  virtual std::size_t read(char* data, std::size_t size) = 0;
+  //! Bytes left to read when known (a regular file), else -1.
+  virtual std::int64_t remaining() const = 0;
+};
 
-std::string load_stream(std::istream& in, const std::string& name) {
-  std::string text;
-  char buffer[1 << 16];
-  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) text.append(buffer, static_cast<std::size_t>(in.gcount()));
-  if (in.bad()) throw core::InputError("cannot read", {name});
-  return text;
-}
+class FileSource final : public ByteSource {
+ public:
+  //! Opens `path`. Returns false only when `is_optional` and the file does not exist; otherwise a
+  //! failure throws InputError saying which file (`what`, e.g. ".ele file").
+  bool open(const std::string& path, const std::string& what, bool is_optional = false) {
+    file_ = std::fopen(path.c_str(), "rb");
+    if (!file_) {
+      if (is_optional && errno == ENOENT) return false;
+      throw core::InputError("cannot open " + what + ": " + std::strerror(errno), {path});
+    }
+    path_ = path;
+    what_ = what;
+    if (std::fseek(file_, 0, SEEK_END) == 0) {
+      left_ = std::ftell(file_);
+      std::rewind(file_);
+    }
+    return true;
+  }
+  ~FileSource() override {
+    if (file_) std::fclose(file_);
+  }
+
+  std::size_t read(char* data, std::size_t size) override {
+    const std::size_t got = std::fread(data, 1, size, file_);
+    if (got == 0 && std::ferror(file_))
+      throw core::InputError("cannot read " + what_ + ": " + std::strerror(errno), {path_});
+    if (left_ >= 0) left_ = std::max<std::int64_t>(0, left_ - static_cast<std::int64_t>(got));
+    return got;
+  }
+  std::int64_t remaining() const override { return left_; }
+
+ private:
+  std::FILE* file_ = nullptr;
+  std::string path_, what_;
+  std::int64_t left_ = -1;
+};
+
+class StreamSource final : public ByteSource {
+ public:
+  StreamSource(std::istream& in, const std::string& name) : in_(in), name_(name) {}
+  std::size_t read(char* data, std::size_t size) override {
+    in_.read(data, static_cast<std::streamsize>(size));
+    if (in_.bad()) throw core::InputError("cannot read", {name_});
+    return static_cast<std::size_t>(in_.gcount());
+  }
+  std::int64_t remaining() const override { return -1; }
+
+ private:
+  std::istream& in_;
+  const std::string& name_;
+};
 
 // ---------------------------------------------------------------------------------------------
 // Tokenising. TetGen's findnextnumber() treats blanks and commas as separators and '#' as the
@@ -81,18 +106,34 @@ std::string load_stream(std::istream& in, const std::string& name) {
 
 bool is_separator(char c) { return c == ' ' || c == '\t' || c == '\r' || c == ',' || c == '\v' || c == '\f'; }
 
-//! Walks the data lines of a TetGen text: comments stripped, blank lines skipped.
+//! from_chars rejects a leading '+', which strtod (and so TetGen) accepts: where a number starts.
+const char* after_plus(const char* begin, const char* end) {
+  return end - begin > 1 && begin[0] == '+' && begin[1] != '-' && begin[1] != '+' ? begin + 1 : begin;
+}
+
+enum class RealStatus { ok, not_a_number, not_finite };
+
+//! Walks the data lines of a TetGen text: comments stripped, blank lines skipped. Fields and their
+//! text are valid until the next line is read.
 class TextReader {
  public:
-  TextReader(std::string_view text, std::string name)
-      : pos_(text.data()), end_(text.data() + text.size()), field_(pos_), line_end_(pos_), name_(std::move(name)) {}
+  TextReader(ByteSource& source, std::string name) : source_(source), buffer_(kBlock), name_(std::move(name)) {
+    pos_ = end_ = field_ = line_end_ = buffer_.data();
+  }
 
   //! Moves to the next line holding a field. At the end returns false and line() stays on the last line.
   bool next_line() {
-    while (pos_ != end_) {
+    for (;;) {
+      const auto* newline =
+          pos_ != end_ ? static_cast<const char*>(std::memchr(pos_, '\n', static_cast<std::size_t>(end_ - pos_)))
+                       : nullptr;
+      if (!newline && !is_source_done_) {
+        refill();
+        continue;
+      }
+      if (pos_ == end_) break;
       ++line_;
       const char* begin = pos_;
-      const auto* newline = static_cast<const char*>(std::memchr(pos_, '\n', static_cast<std::size_t>(end_ - pos_)));
       const char* stop = newline ? newline : end_;
       pos_ = newline ? newline + 1 : end_;
       const auto* hash = static_cast<const char*>(std::memchr(begin, '#', static_cast<std::size_t>(stop - begin)));
@@ -114,6 +155,39 @@ class TextReader {
     return {begin, static_cast<std::size_t>(field_ - begin)};
   }
 
+  //! The next field as an integer. False when it is none; `text` is then the field (empty: none left).
+  bool integer(std::int64_t& value, std::string_view& text) {
+    skip_separators();
+    const char* begin = field_;
+    const auto [end, error] = std::from_chars(after_plus(begin, line_end_), line_end_, value);
+    if (begin != line_end_ && error == std::errc() && (end == line_end_ || is_separator(*end))) {
+      field_ = end;
+      return true;
+    }
+    text = field();
+    return false;
+  }
+
+  //! The next field as a double; `text` is the field when the status is not ok (empty: none left).
+  RealStatus real(double& value, std::string_view& text) {
+    skip_separators();
+    const char* begin = field_;
+    const auto [end, error] =
+        std::from_chars(after_plus(begin, line_end_), line_end_, value, std::chars_format::general);
+    if (begin == line_end_ || error == std::errc::invalid_argument || (end != line_end_ && !is_separator(*end))) {
+      text = field();
+      return RealStatus::not_a_number;
+    }
+    field_ = end;
+    text = {begin, static_cast<std::size_t>(end - begin)};
+    if (error == std::errc::result_out_of_range) {
+      // Overflow is an error, but underflow (1e-400) reads as 0 or a subnormal, as strtod does.
+      const std::string copy(text);
+      value = std::strtod(copy.c_str(), nullptr);
+    }
+    return std::isfinite(value) ? RealStatus::ok : RealStatus::not_finite;
+  }
+
   //! Whether the current line has another field.
   bool has_field() {
     skip_separators();
@@ -132,8 +206,11 @@ class TextReader {
     return n;
   }
 
-  //! Bytes from the read position to the end: an upper bound on what the remaining records can use.
-  std::int64_t remaining_bytes() const { return (line_end_ - field_) + (end_ - pos_); }
+  //! An upper bound on the bytes the remaining records can use: the rest of the file when its size
+  //! is known, else what is buffered.
+  std::int64_t remaining_bytes() const {
+    return (line_end_ - field_) + (end_ - pos_) + std::max<std::int64_t>(0, source_.remaining());
+  }
   std::int64_t line() const { return line_; }
   const std::string& name() const { return name_; }
 
@@ -142,45 +219,36 @@ class TextReader {
   }
 
  private:
+  static constexpr std::size_t kBlock = std::size_t{1} << 20;
+
+  //! Moves the unread tail to the front and reads more after it (the buffer grows for a line longer
+  //! than itself); marks the source done when it has no more.
+  void refill() {
+    const auto start = static_cast<std::size_t>(pos_ - buffer_.data());
+    const auto tail = static_cast<std::size_t>(end_ - pos_);
+    std::memmove(buffer_.data(), buffer_.data() + start, tail);
+    if (tail == buffer_.size()) buffer_.resize(2 * buffer_.size());
+    const std::size_t got = source_.read(buffer_.data() + tail, buffer_.size() - tail);
+    if (got == 0) is_source_done_ = true;
+    pos_ = buffer_.data();
+    end_ = pos_ + tail + got;
+    field_ = line_end_ = pos_;
+  }
+
   void skip_separators() {
     while (field_ != line_end_ && is_separator(*field_)) ++field_;
   }
 
+  ByteSource& source_;
+  std::vector<char> buffer_;
+  bool is_source_done_ = false;
   const char* pos_;       // start of the next line
-  const char* end_;       // end of the text
+  const char* end_;       // end of the buffered text
   const char* field_;     // read position in the current line
   const char* line_end_;  // end of the current line's data (comment or newline)
   std::int64_t line_ = 0;
   std::string name_;
 };
-
-// ---------------------------------------------------------------------------------------------
-// Numbers. from_chars rejects a leading '+', which strtod (and so TetGen) accepts.
-
-std::string_view without_plus(std::string_view s) {
-  if (s.size() > 1 && s[0] == '+' && s[1] != '-' && s[1] != '+') s.remove_prefix(1);
-  return s;
-}
-
-bool to_integer(std::string_view s, std::int64_t& value) {
-  s = without_plus(s);
-  const auto [end, error] = std::from_chars(s.data(), s.data() + s.size(), value);
-  return error == std::errc() && end == s.data() + s.size();
-}
-
-enum class RealStatus { ok, not_a_number, not_finite };
-
-RealStatus to_real(std::string_view s, double& value) {
-  s = without_plus(s);
-  const auto [end, error] = std::from_chars(s.data(), s.data() + s.size(), value, std::chars_format::general);
-  if (end != s.data() + s.size() || error == std::errc::invalid_argument) return RealStatus::not_a_number;
-  if (error == std::errc::result_out_of_range) {
-    // Overflow is an error, but underflow (1e-400) reads as 0 or a subnormal, as strtod does.
-    const std::string copy(s);
-    value = std::strtod(copy.c_str(), nullptr);
-  }
-  return std::isfinite(value) ? RealStatus::ok : RealStatus::not_finite;
-}
 
 // ---------------------------------------------------------------------------------------------
 // Records: one line of fields (or, for polygons, several), named in error messages.
@@ -207,9 +275,7 @@ struct Layout {
   std::string text;  // "index, 4 nodes, 1 attribute"
 };
 
-std::string count_of(std::int64_t n, const char* noun) {
-  return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
-}
+std::string count_of(std::int64_t n, const char* noun) { return std::to_string(n) + " " + noun + (n == 1 ? "" : "s"); }
 
 class Record {
  public:
@@ -217,9 +283,12 @@ class Record {
       : reader_(reader), subject_(subject), layout_(layout) {}
 
   std::int64_t integer() {
-    const std::string_view s = next();
     std::int64_t value = 0;
-    if (!to_integer(s, value)) reader_.fail(field_text() + " is not an integer: '" + std::string(s) + "'");
+    std::string_view text;
+    const bool is_integer = reader_.integer(value, text);
+    if (!is_integer && text.empty()) fail_field_count(column_);
+    ++column_;
+    if (!is_integer) reader_.fail(field_text() + " is not an integer: '" + std::string(text) + "'");
     return value;
   }
 
@@ -239,12 +308,15 @@ class Record {
   }
 
   double real() {
-    const std::string_view s = next();
     double value = 0;
-    const RealStatus status = to_real(s, value);
-    if (status == RealStatus::not_a_number) reader_.fail(field_text() + " is not a number: '" + std::string(s) + "'");
+    std::string_view text;
+    const RealStatus status = reader_.real(value, text);
+    if (status == RealStatus::not_a_number && text.empty()) fail_field_count(column_);
+    ++column_;
+    if (status == RealStatus::not_a_number)
+      reader_.fail(field_text() + " is not a number: '" + std::string(text) + "'");
     if (status == RealStatus::not_finite)
-      reader_.fail(field_text() + " is not a finite number: '" + std::string(s) + "'");
+      reader_.fail(field_text() + " is not a finite number: '" + std::string(text) + "'");
     return value;
   }
 
@@ -261,8 +333,7 @@ class Record {
 
   //! Continues a record that may span lines (TetGen lets long polygons wrap).
   void continue_on_next_line() {
-    if (!reader_.has_field() && !reader_.next_line())
-      reader_.fail("file ends inside " + subject_.text());
+    if (!reader_.has_field() && !reader_.next_line()) reader_.fail("file ends inside " + subject_.text());
   }
 
   //! Checks that no field is left on the line.
@@ -280,13 +351,6 @@ class Record {
   }
 
  private:
-  std::string_view next() {
-    const std::string_view s = reader_.field();
-    if (s.empty()) fail_field_count(column_);
-    ++column_;
-    return s;
-  }
-
   std::string field_text() const { return "field " + std::to_string(column_) + " of " + subject_.text(); }
 
   static std::string range_text(std::int64_t min, std::int64_t max) {
@@ -322,15 +386,14 @@ std::size_t reservable(const TextReader& reader, std::int64_t count, std::int64_
 
 //! Extra records mean the header's count is wrong; reading on would silently drop data.
 void expect_end(TextReader& reader, std::int64_t count, const char* noun) {
-  if (reader.next_line())
-    reader.fail("unexpected data after the " + count_of(count, noun) + " the header announces");
+  if (reader.next_line()) reader.fail("unexpected data after the " + count_of(count, noun) + " the header announces");
 }
 
 void check_index(const TextReader& reader, const char* noun, std::int64_t index, std::int64_t expected, int base) {
   if (index == expected) return;
   const bool is_duplicate = index >= base && index < expected;
-  reader.fail(std::string(is_duplicate ? "duplicate " : "out-of-sequence ") + noun + " index " +
-              std::to_string(index) + ", expected " + std::to_string(expected));
+  reader.fail(std::string(is_duplicate ? "duplicate " : "out-of-sequence ") + noun + " index " + std::to_string(index) +
+              ", expected " + std::to_string(expected));
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -368,9 +431,9 @@ NodeHeader read_node_header(TextReader& reader, const char* header_name) {
 void read_node_records(TextReader& reader, const NodeHeader& header, NodeList& nodes) {
   const std::int64_t n_fields = 4 + static_cast<std::int64_t>(header.n_attributes) + (header.has_markers ? 1 : 0);
   const std::size_t room = reservable(reader, header.count, 2 * n_fields);
-  const Layout layout{n_fields, n_fields,
-                      "index, x, y, z, " + count_of(header.n_attributes, "attribute") +
-                          (header.has_markers ? ", marker" : "")};
+  const Layout layout{
+      n_fields, n_fields,
+      "index, x, y, z, " + count_of(header.n_attributes, "attribute") + (header.has_markers ? ", marker" : "")};
   nodes.n_attributes = header.n_attributes;
   nodes.points.reserve(room);
   nodes.attributes.reserve(reservable(reader, static_cast<std::int64_t>(room) * header.n_attributes, 2));
@@ -400,8 +463,7 @@ void read_node_records(TextReader& reader, const NodeHeader& header, NodeList& n
   nodes.first_index = base;
 }
 
-NodeList parse_node_file(std::string_view text, const std::string& name) {
-  TextReader reader(text, name);
+NodeList parse_node_file(TextReader& reader) {
   const NodeHeader header = read_node_header(reader, "the .node header");
   NodeList nodes;
   read_node_records(reader, header, nodes);
@@ -437,8 +499,7 @@ std::array<int, 6> to_tetgen_edge_order(const std::array<int, 6>& ours) {
   return tetgen;
 }
 
-void parse_ele_text(std::string_view text, const std::string& name, int base, core::TetMesh& mesh) {
-  TextReader reader(text, name);
+void parse_ele_text(TextReader& reader, int base, core::TetMesh& mesh) {
   const Subject header_subject{"the .ele header"};
   const Layout header_layout{3, 3, "tets, nodes per tet, attributes"};
   expect_header(reader, header_subject, header_layout);
@@ -484,8 +545,7 @@ void parse_ele_text(std::string_view text, const std::string& name, int base, co
   mesh.tet_attributes = std::move(attributes);
 }
 
-void parse_face_text(std::string_view text, const std::string& name, int base, core::TetMesh& mesh) {
-  TextReader reader(text, name);
+void parse_face_text(TextReader& reader, int base, core::TetMesh& mesh) {
   const Subject header_subject{"the .face header"};
   const Layout header_layout{2, 2, "faces, markers"};
   expect_header(reader, header_subject, header_layout);
@@ -604,8 +664,8 @@ core::PlcFacet read_smesh_facet(TextReader& reader, int ordinal, bool has_marker
                                 const std::string& nodes_source) {
   core::PlcFacet facet;
   const Subject subject{"facet", ordinal};
-  const Layout layout{2, INT_MAX,
-                      has_markers ? "node count, that many node indices, marker" : "node count, that many node indices"};
+  const Layout layout{
+      2, INT_MAX, has_markers ? "node count, that many node indices, marker" : "node count, that many node indices"};
   Record record(reader, subject, layout);
   const int n = record.integer_in(1, INT_MAX, "a facet's node count");
   facet.polygons.push_back(read_polygon_nodes(reader, record, n, n_nodes, base, nodes_source));
@@ -662,9 +722,9 @@ void read_holes_and_regions(TextReader& reader, core::Plc& plc) {
 
 core::Plc read_plc(const std::string& path, bool is_smesh) {
   const std::string kind = is_smesh ? ".smesh file" : ".poly file";
-  std::string text;
-  load_file(path, kind, text);
-  TextReader reader(text, path);
+  FileSource source;
+  source.open(path, kind);
+  TextReader reader(source, path);
   const NodeHeader header = read_node_header(reader, is_smesh ? "the .smesh header" : "the .poly header");
   NodeList nodes;
   std::string nodes_source = kind;
@@ -673,9 +733,10 @@ core::Plc read_plc(const std::string& path, bool is_smesh) {
   } else {
     // An empty point list means the points are in the .node file of the same basename.
     const std::string node_path = strip_suffix(path, {".poly", ".smesh"}) + ".node";
-    std::string node_text;
-    load_file(node_path, ".node file (the " + kind + " lists no points)", node_text);
-    nodes = parse_node_file(node_text, node_path);
+    FileSource node_source;
+    node_source.open(node_path, ".node file (the " + kind + " lists no points)");
+    TextReader node_reader(node_source, node_path);
+    nodes = parse_node_file(node_reader);
     nodes_source = ".node file";
   }
   core::Plc plc;
@@ -784,7 +845,10 @@ void write_nodes(const Source& source, TextWriter& writer, int base) {
   check_size(source.point_attributes.size(), n * n_attributes, "point_attributes");
   const bool has_markers = !source.point_marker.empty();
   if (has_markers) check_size(source.point_marker.size(), n, "point_marker");
-  writer.integer(static_cast<std::int64_t>(n)).integer(3).integer(source.n_point_attributes).integer(has_markers ? 1 : 0);
+  writer.integer(static_cast<std::int64_t>(n))
+      .integer(3)
+      .integer(source.n_point_attributes)
+      .integer(has_markers ? 1 : 0);
   writer.end_line();
   for (std::size_t i = 0; i < n; ++i) {
     check_finite(source.points[i], "point", i);
@@ -810,7 +874,10 @@ void write_holes_and_regions(const core::Plc& plc, TextWriter& writer, int base)
   for (std::size_t i = 0; i < plc.regions.size(); ++i) {
     const core::PlcRegion& region = plc.regions[i];
     check_finite(region.seed, "region seed", i);
-    writer.integer(static_cast<std::int64_t>(i) + base).point(region.seed).real(region.attribute).real(region.max_volume);
+    writer.integer(static_cast<std::int64_t>(i) + base)
+        .point(region.seed)
+        .real(region.attribute)
+        .real(region.max_volume);
     writer.end_line();
   }
 }
@@ -831,35 +898,49 @@ void write_polygon(const std::vector<int>& polygon, std::size_t n_points, std::s
 // Public API.
 
 void read_tetgen_node(std::istream& in, const std::string& name, core::TetMesh& mesh, int& first_index) {
-  NodeList nodes = parse_node_file(load_stream(in, name), name);
+  StreamSource source(in, name);
+  TextReader reader(source, name);
+  NodeList nodes = parse_node_file(reader);
   first_index = nodes.first_index;
   move_nodes(nodes, mesh);
 }
 
 void read_tetgen_ele(std::istream& in, const std::string& name, int first_index, core::TetMesh& mesh) {
-  parse_ele_text(load_stream(in, name), name, first_index, mesh);
+  StreamSource source(in, name);
+  TextReader reader(source, name);
+  parse_ele_text(reader, first_index, mesh);
 }
 
 void read_tetgen_face(std::istream& in, const std::string& name, int first_index, core::TetMesh& mesh) {
-  parse_face_text(load_stream(in, name), name, first_index, mesh);
+  StreamSource source(in, name);
+  TextReader reader(source, name);
+  parse_face_text(reader, first_index, mesh);
 }
 
 core::TetMesh read_tetgen_mesh(const std::string& path) {
   const std::string base = strip_suffix(path, {".node", ".ele", ".face"});
-  std::string text;
   // Both required files are opened before parsing so that a missing .ele is reported at once.
-  load_file(base + ".node", ".node file", text);
-  std::string ele_text;
-  load_file(base + ".ele", ".ele file", ele_text);
+  FileSource node_source, ele_source;
+  node_source.open(base + ".node", ".node file");
+  ele_source.open(base + ".ele", ".ele file");
 
   core::TetMesh mesh;
-  NodeList nodes = parse_node_file(text, base + ".node");
-  const int first_index = nodes.first_index;
-  move_nodes(nodes, mesh);
-  parse_ele_text(ele_text, base + ".ele", first_index, mesh);
-  ele_text = std::string();
-  if (load_file(base + ".face", ".face file", text, /*is_optional=*/true))
-    parse_face_text(text, base + ".face", first_index, mesh);
+  int first_index = 1;
+  {
+    TextReader reader(node_source, base + ".node");
+    NodeList nodes = parse_node_file(reader);
+    first_index = nodes.first_index;
+    move_nodes(nodes, mesh);
+  }
+  {
+    TextReader reader(ele_source, base + ".ele");
+    parse_ele_text(reader, first_index, mesh);
+  }
+  FileSource face_source;
+  if (face_source.open(base + ".face", ".face file", /*is_optional=*/true)) {
+    TextReader reader(face_source, base + ".face");
+    parse_face_text(reader, first_index, mesh);
+  }
   return mesh;
 }
 
@@ -946,7 +1027,8 @@ void write_poly(const core::Plc& plc, std::ostream& out, const TetgenWriteOption
   for (std::size_t f = 0; f < plc.facets.size(); ++f) {
     const core::PlcFacet& facet = plc.facets[f];
     if (facet.polygons.empty()) throw core::OutputError("facet " + std::to_string(f) + " has no polygon");
-    writer.integer(static_cast<std::int64_t>(facet.polygons.size())).integer(static_cast<std::int64_t>(facet.holes.size()));
+    writer.integer(static_cast<std::int64_t>(facet.polygons.size()))
+        .integer(static_cast<std::int64_t>(facet.holes.size()));
     if (plc.has_facet_markers) writer.integer(facet.marker);
     writer.end_line();
     for (const auto& polygon : facet.polygons) {
@@ -968,7 +1050,8 @@ void write_smesh(const core::Plc& plc, std::ostream& out, const TetgenWriteOptio
   for (std::size_t f = 0; f < plc.facets.size(); ++f) {
     const core::PlcFacet& facet = plc.facets[f];
     if (facet.polygons.size() != 1 || !facet.holes.empty())
-      throw core::OutputError("facet " + std::to_string(f) + " has " + count_of(static_cast<std::int64_t>(facet.polygons.size()), "polygon") + " and " +
+      throw core::OutputError("facet " + std::to_string(f) + " has " +
+                              count_of(static_cast<std::int64_t>(facet.polygons.size()), "polygon") + " and " +
                               count_of(static_cast<std::int64_t>(facet.holes.size()), "hole") +
                               ", but a .smesh facet is one polygon without holes (write a .poly)");
   }

@@ -1,11 +1,11 @@
 #include "formats/tetgen.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
-#include <algorithm>
 #include <functional>
 #include <map>
 #include <sstream>
@@ -37,8 +37,8 @@ void expect_same_points(const std::vector<Vec3>& a, const std::vector<Vec3>& b) 
   ASSERT_EQ(a.size(), b.size());
   for (std::size_t i = 0; i < a.size(); ++i) {
     EXPECT_TRUE(same_bits(a[i].x, b[i].x) && same_bits(a[i].y, b[i].y) && same_bits(a[i].z, b[i].z))
-        << "point " << i << ": (" << a[i].x << ", " << a[i].y << ", " << a[i].z << ") vs (" << b[i].x << ", "
-        << b[i].y << ", " << b[i].z << ")";
+        << "point " << i << ": (" << a[i].x << ", " << a[i].y << ", " << a[i].z << ") vs (" << b[i].x << ", " << b[i].y
+        << ", " << b[i].z << ")";
   }
 }
 
@@ -345,6 +345,34 @@ TEST(TetgenRead, CommentsBlankLinesSeparatorsAndCrlf) {
   EXPECT_EQ(mesh.face_marker, (std::vector<int>{4}));
 }
 
+TEST(TetgenRead, RecordsAcrossReadBlocksAndLinesLongerThanOneBlock) {
+  // The reader takes files a block (1 MiB) at a time: records that straddle a block's end, a comment
+  // line of 3 MiB and an error far into the file must read as if the file were one piece.
+  const int n = 200000;
+  std::string node = "# " + std::string(3 << 20, 'x') + "\n" + std::to_string(n) + " 3 0 0\n";
+  std::vector<Vec3> expected;
+  for (int i = 0; i < n; ++i) {
+    const Vec3 p{i * 0.1 + 1.0 / 3.0, -i * 1e-7, 1e20 / (i + 1)};
+    expected.push_back(p);
+    char line[128];
+    std::snprintf(line, sizeof line, "%d %.17g %.17g %.17g\n", i + 1, p.x, p.y, p.z);
+    node += line;
+  }
+  test::TempDir dir;
+  test::write_file(dir.file("big.node"), node);
+  test::write_file(dir.file("big.ele"), "1 4 0\n1 1 2 3 200000\n");
+  const core::TetMesh mesh = formats::read_tetgen_mesh(dir.file("big"));
+  EXPECT_EQ(mesh.points, expected);
+  EXPECT_EQ(mesh.tets, (std::vector<std::array<int, 4>>{{0, 1, 2, n - 1}}));
+  // A bad record after several blocks is named by its line: 2 header lines, then node 150000.
+  std::string bad = node;
+  const std::string record = "\n150000 ";
+  bad.replace(bad.find(record) + record.size(), 1, "z");
+  test::write_file(dir.file("big.node"), bad);
+  expect_parse_error([&] { formats::read_tetgen_mesh(dir.file("big")); }, dir.file("big.node"), 150002,
+                     "field 2 of node 150000 is not a number: 'z");
+}
+
 TEST(TetgenRead, TenNodeTetsKeepTheirCorners) {
   std::string node = "10 3 0 0\n";
   const Vec3 corners[4] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
@@ -357,7 +385,8 @@ TEST(TetgenRead, TenNodeTetsKeepTheirCorners) {
   EXPECT_EQ(mesh.tet_attributes, (std::vector<double>{3, 4}));
   EXPECT_NEAR(signed_volume(mesh, 0), 1.0 / 6.0, 1e-15);
   // The edge nodes are checked too.
-  expect_ele_error("1 10 0\n1 1 2 3 4 5 6 7 8 9 10\n", 2, "tet 1 names node 9, but the .node file has 8 nodes (base 1)");
+  expect_ele_error("1 10 0\n1 1 2 3 4 5 6 7 8 9 10\n", 2,
+                   "tet 1 names node 9, but the .node file has 8 nodes (base 1)");
 }
 
 TEST(TetgenRead, FaceColumnsFromNnAndO2AreIgnored) {
@@ -434,7 +463,8 @@ TEST(TetgenErrors, ErrorsInFilesNameTheFileAndLine) {
 }
 
 TEST(TetgenErrors, HeadersWithWrongFieldCounts) {
-  expect_node_error("8 3 0\n1 0 0 0\n", 1, "expected 4 fields for the .node header (points, dimension, attributes, markers), got 3");
+  expect_node_error("8 3 0\n1 0 0 0\n", 1,
+                    "expected 4 fields for the .node header (points, dimension, attributes, markers), got 3");
   expect_node_error("# only a comment\n8 3 0 0 0\n", 2, "expected 4 fields for the .node header");
   expect_node_error("", 1, "file ends before the .node header");
   expect_node_error("# nothing\n\n", 2, "file ends before the .node header");
@@ -571,9 +601,11 @@ TEST(TetgenErrors, NonFiniteAndNonNumericFields) {
 }
 
 TEST(TetgenErrors, RecordsWithWrongFieldCounts) {
-  expect_node_error("1 3 1 1\n1 0 0 0 5\n", 2, "expected 6 fields for node 1 (index, x, y, z, 1 attribute, marker), got 5");
+  expect_node_error("1 3 1 1\n1 0 0 0 5\n", 2,
+                    "expected 6 fields for node 1 (index, x, y, z, 1 attribute, marker), got 5");
   expect_node_error("1 3 0 0\n1 0 0 0 5\n", 2, "expected 4 fields for node 1 (index, x, y, z, 0 attributes), got 5");
-  expect_ele_error("2 4 1\n1 1 2 3 4 1\n2 1 2 3 4\n", 3, "expected 6 fields for tet 2 (index, 4 nodes, 1 attribute), got 5");
+  expect_ele_error("2 4 1\n1 1 2 3 4 1\n2 1 2 3 4\n", 3,
+                   "expected 6 fields for tet 2 (index, 4 nodes, 1 attribute), got 5");
   expect_ele_error("1 4 0\n1 1 2 3 4 1\n", 2, "expected 5 fields for tet 1 (index, 4 nodes, 0 attributes), got 6");
   expect_face_error("1 1\n1 1 2 3 4 5 6 7 8 9 10 11\n", 2, "got 12");
 }
@@ -585,8 +617,8 @@ core::Plc sample_plc(bool has_facet_markers) {
   core::Plc plc;
   // A 2x2x1 box with a square hole through its top and bottom facets' middle is not needed:
   // the reader does not check geometry, so any indices that exist will do.
-  plc.points = {{0, 0, 0}, {2, 0, 0}, {2, 2, 0}, {0, 2, 0}, {0.5, 0.5, 0}, {1.5, 0.5, 0},
-                {1.5, 1.5, 0}, {0.5, 1.5, 0}, {0, 0, 1}, {2, 0, 1}, {2, 2, 1}, {0.1, 1.0 / 3.0, 1}};
+  plc.points = {{0, 0, 0},     {2, 0, 0},     {2, 2, 0}, {0, 2, 0}, {0.5, 0.5, 0}, {1.5, 0.5, 0},
+                {1.5, 1.5, 0}, {0.5, 1.5, 0}, {0, 0, 1}, {2, 0, 1}, {2, 2, 1},     {0.1, 1.0 / 3.0, 1}};
   plc.n_point_attributes = 1;
   for (std::size_t i = 0; i < plc.points.size(); ++i) plc.point_attributes.push_back(0.5 * static_cast<double>(i));
   plc.point_marker = {1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, -4};
@@ -679,15 +711,16 @@ TEST(TetgenPlc, SmeshCannotHoldSeveralPolygonsOrHoles) {
 TEST(TetgenPlc, PolyWithoutPointsReadsTheNodeFile) {
   test::TempDir dir;
   test::write_file(dir.file("c.node"), "4 3 0 0\n0 0 0 0\n1 1 0 0\n2 0 1 0\n3 0 0 1\n");
-  test::write_file(dir.file("c.poly"),
-                   "0 3 0 0  # points in c.node\n4 1\n1 0 1\n3 0 1 2\n1 0 2\n3 0 1 3\n1 0 3\n3 0 2 3\n1 0 4\n3 1 2 3\n");
+  test::write_file(
+      dir.file("c.poly"),
+      "0 3 0 0  # points in c.node\n4 1\n1 0 1\n3 0 1 2\n1 0 2\n3 0 1 3\n1 0 3\n3 0 2 3\n1 0 4\n3 1 2 3\n");
   const core::Plc plc = formats::read_poly(dir.file("c.poly"));
   ASSERT_EQ(plc.points.size(), 4u);
   EXPECT_EQ(plc.points[3], (Vec3{0, 0, 1}));
   ASSERT_EQ(plc.facets.size(), 4u);
   EXPECT_EQ(plc.facets[3].polygons, (std::vector<std::vector<int>>{{1, 2, 3}}));  // base 0 from c.node
   EXPECT_EQ(plc.facets[3].marker, 4);
-  EXPECT_TRUE(plc.holes.empty());   // the hole and region sections may be left out
+  EXPECT_TRUE(plc.holes.empty());  // the hole and region sections may be left out
   EXPECT_TRUE(plc.regions.empty());
   std::remove(dir.file("c.node").c_str());
   try {
@@ -708,9 +741,9 @@ TEST(TetgenPlc, OptionalFieldsWrappedPolygonsAndComments) {
                    "4 1 2\n"
                    "  3 4      # wrapped polygon\n"
                    "1 0 5\n3 1 2 4\n"
-                   "1\n"      // one hole
+                   "1\n"  // one hole
                    "1 0.5 0.5 0.5\n"
-                   "1\n"      // one region without a maximum volume
+                   "1\n"  // one region without a maximum volume
                    "1 0.1 0.1 0.1 42\n");
   const core::Plc plc = formats::read_poly(dir.file("w.poly"));
   ASSERT_EQ(plc.facets.size(), 2u);
@@ -743,7 +776,8 @@ TEST(TetgenPlc, Errors) {
     test::write_file(dir.file("e.poly"), nodes + rest);
     expect_parse_error([&] { formats::read_poly(dir.file("e.poly")); }, dir.file("e.poly"), line, fragment);
   };
-  expect_poly_error("1 0\n1 0\n3 1 2 9\n", 8, "polygon 1 of facet 1 names node 9, but the .poly file has 4 nodes (base 1)");
+  expect_poly_error("1 0\n1 0\n3 1 2 9\n", 8,
+                    "polygon 1 of facet 1 names node 9, but the .poly file has 4 nodes (base 1)");
   expect_poly_error("1 0\n0 0\n", 7, "a facet's polygon count must be at least 1");
   expect_poly_error("2 0\n1\n3 1 2 3\n", 8, "file ends after 1 of 2 facets");
   expect_poly_error("1 0\n2\n3 1 2 3\n", 8, "file ends after 1 of 2 polygons");
@@ -756,7 +790,8 @@ TEST(TetgenPlc, Errors) {
                     "expected 5 to 6 fields for region 1 (index, x, y, z, attribute, optional maximum volume), got 4");
   expect_poly_error("0 0\n0\n0\n7\n", 9, "unexpected data after the region list");
   test::write_file(dir.file("e.poly"), "4 2 0 0\n");
-  expect_parse_error([&] { formats::read_poly(dir.file("e.poly")); }, dir.file("e.poly"), 1, "dimension must be 3, got 2");
+  expect_parse_error([&] { formats::read_poly(dir.file("e.poly")); }, dir.file("e.poly"), 1,
+                     "dimension must be 3, got 2");
   test::write_file(dir.file("e.smesh"), nodes + "1 0\n3 1 2 5\n");
   expect_parse_error([&] { formats::read_smesh(dir.file("e.smesh")); }, dir.file("e.smesh"), 7,
                      "facet 1 names node 5, but the .smesh file has 4 nodes (base 1)");
@@ -794,9 +829,10 @@ constexpr int internal_marker = 7;
 core::Plc box_plc(bool is_split) {
   core::Plc plc;
   const double x[2] = {box_lo.x, box_hi.x}, y[2] = {box_lo.y, box_hi.y};
-  const std::vector<double> z = is_split ? std::vector<double>{box_lo.z, box_split_z, box_hi.z}
-                                         : std::vector<double>{box_lo.z, box_hi.z};
-  for (double zk : z) plc.points.insert(plc.points.end(), {{x[0], y[0], zk}, {x[1], y[0], zk}, {x[1], y[1], zk}, {x[0], y[1], zk}});
+  const std::vector<double> z =
+      is_split ? std::vector<double>{box_lo.z, box_split_z, box_hi.z} : std::vector<double>{box_lo.z, box_hi.z};
+  for (double zk : z)
+    plc.points.insert(plc.points.end(), {{x[0], y[0], zk}, {x[1], y[0], zk}, {x[1], y[1], zk}, {x[0], y[1], zk}});
   plc.has_facet_markers = true;
   const auto facet = [&](std::vector<int> polygon, int marker) {
     core::PlcFacet f;

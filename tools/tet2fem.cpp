@@ -2,16 +2,16 @@
 // boundary and interface surfaces, node sets and materials (Abaqus/CalculiX,
 // Nastran, Ansys, Gmsh, FEBio, VTU, Medit).
 
-#include <chrono>
 #include <algorithm>
+#include <chrono>
 #include <cstdlib>
 #include <optional>
 
 #include "formats/fem_tables.h"
 #include "formats/mesh_io.h"
 #include "formats/tet_writers.h"
-#include "libcore/cli/tool_main.h"
 #include "formats/volume_io.h"
+#include "libcore/cli/tool_main.h"
 #include "libcore/errors.h"
 #include "libcore/fem/fe_model.h"
 #include "libcore/fem/image_material.h"
@@ -56,7 +56,8 @@ core::cli::Spec spec() {
       .optional("density", "with --image: density law 'A+B*HU', g/cm^3")
       .optional("modulus", "with --image: modulus law 'C*rho^D', in the deck's stress unit (MPa with --units mm)")
       .option("bins", 64, "with --image: materials at most (equal ranges of E)", core::cli::at_least(1))
-      .option("poisson", 0.3, "with --image: Poisson's ratio of the image's materials", core::cli::in_range(-0.99, 0.49))
+      .option("poisson", 0.3, "with --image: Poisson's ratio of the image's materials",
+              core::cli::in_range(-0.99, 0.49))
       .example(
           "tet2fem frog.1 --names frog-labels.csv --materials tissues.csv "
           "-o frog.inp")
@@ -220,8 +221,12 @@ nlohmann::json apply_image_materials(const core::cli::Args& args, const core::Im
     material.density = bin.density * density_scale;
     core::fem::check_material(material, "image bin " + std::to_string(b + 1));
     spec.element_materials.push_back(material);
-    bins.push_back({{"material", material.name}, {"E_min", bin.e_low}, {"E_max", bin.e_high},
-                    {"E", bin.youngs_modulus}, {"density_g_cm3", bin.density}, {"elements", bin.elements}});
+    bins.push_back({{"material", material.name},
+                    {"E_min", bin.e_low},
+                    {"E_max", bin.e_high},
+                    {"E", bin.youngs_modulus},
+                    {"density_g_cm3", bin.density},
+                    {"elements", bin.elements}});
   }
   spec.element_material = m.bin;
   spec.materials.clear();
@@ -262,6 +267,12 @@ void run(const core::cli::Args& args, core::cli::Report& report) {
     timing["image"] = core::seconds_since(start);
   }
 
+  if (writer->needs_model) {
+    // A deck's surfaces come from the model's own face pass: the mesh's boundary triangles are not
+    // written, so their memory goes before the model is built.
+    mesh.faces = {};
+    mesh.face_marker = {};
+  }
   start = std::chrono::steady_clock::now();
   const core::fem::FeModel model = core::fem::build_fe_model(mesh, spec);
   timing["model"] = core::seconds_since(start);

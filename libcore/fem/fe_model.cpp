@@ -13,24 +13,22 @@
 namespace core::fem {
 namespace {
 
-// Faces are matched by their smallest corner: each pass buckets the faces whose smallest corner
-// falls in a range of points, at most kFacesPerPass records of 4 bytes at a time. 2^23 (32 MiB)
-// makes a 2.3M-tet mesh one pass and costs less than reading that mesh did.
-constexpr std::size_t kFacesPerPass = std::size_t{1} << 23;
+// Which face (0..3 = S1..S4) misses corner k: S3 misses corner 0, S4 corner 1, S2 corner 2, S1 corner 3.
+constexpr int kFaceMissing[4] = {2, 3, 1, 0};
 
-struct SortedFace {
-  std::int32_t a, b, c;  // a < b < c
+//! A tet's corners sorted by point index, each with its corner number.
+struct SortedCorners {
+  std::array<std::int32_t, 4> v;
+  std::array<std::int32_t, 4> k;
 };
 
-SortedFace sorted_face(const std::array<int, 4>& tet, int f) {
-  // The face misses corner `opposite`: the other three, sorted by a 3-element network.
-  static constexpr int kOpposite[4] = {3, 2, 0, 1};
-  const int o = kOpposite[f];
-  int a = tet[o == 0 ? 1 : 0], b = tet[o <= 1 ? 2 : 1], c = tet[o <= 2 ? 3 : 2];
-  if (a > b) std::swap(a, b);
-  if (b > c) std::swap(b, c);
-  if (a > b) std::swap(a, b);
-  return {a, b, c};
+SortedCorners sorted_corners(const std::array<int, 4>& t) {
+  SortedCorners s{{t[0], t[1], t[2], t[3]}, {0, 1, 2, 3}};
+  auto order = [&s](int i, int j) {
+    if (s.v[j] < s.v[i]) std::swap(s.v[i], s.v[j]), std::swap(s.k[i], s.k[j]);
+  };
+  order(0, 1), order(2, 3), order(0, 2), order(1, 3), order(1, 2);
+  return s;
 }
 
 double signed_volume(const TetMesh& mesh, const std::array<int, 4>& t) {
@@ -76,9 +74,19 @@ std::string material_name(const std::string& wanted) {
 }
 
 void assign_regions(const TetMesh& mesh, const ModelSpec& spec, FeModel& model) {
+  // element_region holds the labels until they are known; tets of one label come in runs, so the
+  // maps are visited once per run.
+  model.element_region.resize(mesh.n_tets());
   std::map<int, std::size_t> counts;
-  std::vector<int> labels(mesh.n_tets());
-  for (std::size_t t = 0; t < mesh.n_tets(); ++t) ++counts[labels[t] = region_label(mesh, t)];
+  for (std::size_t t = 0; t < mesh.n_tets();) {
+    const int label = region_label(mesh, t);
+    std::size_t end = t + 1;
+    while (end < mesh.n_tets() && region_label(mesh, end) == label) ++end;
+    std::fill(model.element_region.begin() + static_cast<std::ptrdiff_t>(t),
+              model.element_region.begin() + static_cast<std::ptrdiff_t>(end), label);
+    counts[label] += end - t;
+    t = end;
+  }
   std::set<std::string> taken;
   std::map<int, int> index_of;
   std::size_t first = 0;
@@ -99,12 +107,13 @@ void assign_regions(const TetMesh& mesh, const ModelSpec& spec, FeModel& model) 
     model.regions.push_back(r);
   }
   // Counting sort by region: elements stay ascending within each region.
-  model.element_region.resize(mesh.n_tets());
   model.elements.resize(mesh.n_tets());
   std::vector<std::size_t> next(model.regions.size());
   for (std::size_t i = 0; i < model.regions.size(); ++i) next[i] = model.regions[i].first;
+  int last_label = 0, r = -1;
   for (std::size_t t = 0; t < mesh.n_tets(); ++t) {
-    const int r = index_of[labels[t]];
+    const int label = model.element_region[t];
+    if (r < 0 || label != last_label) last_label = label, r = index_of[label];
     model.element_region[t] = r;
     model.elements[next[r]++] = static_cast<std::int32_t>(t);
   }
@@ -149,9 +158,10 @@ void assign_materials(const TetMesh& mesh, const ModelSpec& spec, FeModel& model
   }
 }
 
-// Boundary pieces: faces joined through shared corners (a union-find over
-// points).
-std::vector<FaceSet> split_pieces(const TetMesh& mesh, const FaceSet& boundary, std::vector<std::int32_t>& parent) {
+// Boundary pieces: faces joined through shared corners (a union-find over points). `parent` and
+// `piece_of` are per point, -1 outside any call.
+std::vector<FaceSet> split_pieces(const TetMesh& mesh, const FaceSet& boundary, std::vector<std::int32_t>& parent,
+                                  std::vector<std::int32_t>& piece_of) {
   auto find = [&parent](std::int32_t v) {
     while (parent[v] != v) v = parent[v] = parent[parent[v]];
     return v;
@@ -168,111 +178,172 @@ std::vector<FaceSet> split_pieces(const TetMesh& mesh, const FaceSet& boundary, 
       if (x != y) parent[std::max(x, y)] = std::min(x, y);
     }
   }
-  std::map<std::int32_t, std::size_t> piece_of_root;
   std::vector<FaceSet> pieces;
   for (const FaceRef f : boundary.faces) {
     const auto root = find(mesh.tets[f.element][kAbaqusTetFaces[f.face][0]]);
-    auto [it, is_new] = piece_of_root.emplace(root, pieces.size());
-    if (is_new) pieces.push_back({"", boundary.region, -1, 0, {}});
-    pieces[it->second].faces.push_back(f);
-    pieces[it->second].area += face_area(mesh, f);
+    if (piece_of[root] < 0) {
+      piece_of[root] = static_cast<std::int32_t>(pieces.size());
+      pieces.push_back({"", boundary.region, -1, 0, {}});
+    }
+    FaceSet& piece = pieces[piece_of[root]];
+    piece.faces.push_back(f);
+    piece.area += face_area(mesh, f);
   }
-  for (const auto v : touched) parent[v] = -1;
+  for (const auto v : touched) parent[v] = piece_of[v] = -1;
   // Largest first; pieces are numbered in order of their first face, so ties
   // stay deterministic.
   std::stable_sort(pieces.begin(), pieces.end(), [](const FaceSet& x, const FaceSet& y) { return x.area > y.area; });
   return pieces;
 }
 
-void find_faces(const TetMesh& mesh, FeModel& model) {
-  const std::size_t n_points = mesh.n_points();
-  std::vector<std::uint32_t> per_point(n_points + 1, 0);
-  for (const auto& t : mesh.tets)
-    for (int f = 0; f < 4; ++f) ++per_point[sorted_face(t, f).a];
-  std::vector<std::vector<FaceRef>> outer(model.regions.size());
-  std::map<std::pair<int, int>, std::vector<FaceRef>> between;
-  std::vector<std::uint32_t> bucket_start, records;
-  std::size_t lo = 0;
-  while (lo < n_points) {
-    // Points [lo, hi) whose faces fit in one pass (at least one point per
-    // pass).
-    std::size_t hi = lo, faces = 0;
-    while (hi < n_points && (hi == lo || faces + per_point[hi] <= kFacesPerPass)) faces += per_point[hi++];
-    bucket_start.assign(hi - lo + 1, 0);
-    for (std::size_t p = lo; p < hi; ++p) bucket_start[p - lo + 1] = bucket_start[p - lo] + per_point[p];
-    records.resize(faces);
-    std::vector<std::uint32_t> fill(bucket_start.begin(), bucket_start.end() - 1);
-    for (std::size_t t = 0; t < mesh.n_tets(); ++t)
-      for (int f = 0; f < 4; ++f) {
-        const auto a = static_cast<std::size_t>(sorted_face(mesh.tets[t], f).a);
-        if (a >= lo && a < hi) records[fill[a - lo]++] = static_cast<std::uint32_t>(t * 4 + f);
+//! Faces that no other tet shares and faces between tets of two regions, as records t * 4 + f.
+struct KeptFaces {
+  std::vector<std::uint32_t> outer;
+  struct Between {
+    std::uint32_t record;  // the face of the tet of the lower region
+    std::int32_t other;    // the higher region
+  };
+  std::vector<Between> between;
+};
+
+// Faces are matched by their smallest corner a. Each pass takes the faces whose a falls in a range
+// of points, at most `max_entries` entries of 16 bytes (the other two corners, sorted, the record
+// and the tet's region), bucketed by a with a counting sort: every face's corners and region are
+// then at hand without a visit back to its tet. A bucket (about 16 faces) is sorted by (b, c);
+// equal neighbours are one face. Each tet's two passes (of its smallest and second smallest corner)
+// are noted in two bytes, so a pass skips the tets it has nothing from at the cost of a byte.
+void match_faces(const TetMesh& mesh, const FeModel& model, std::size_t max_entries, KeptFaces& kept,
+                 std::size_t& nonmanifold) {
+  const std::size_t n_points = mesh.n_points(), n_tets = mesh.n_tets();
+  // A tet's faces are the 3 that hold its smallest corner v0 (a = v0) and the one opposite (a = v1).
+  std::vector<std::uint32_t> per_point(n_points, 0);
+  for (const auto& t : mesh.tets) {
+    const SortedCorners s = sorted_corners(t);
+    per_point[s.v[0]] += 3;
+    ++per_point[s.v[1]];
+  }
+  // Passes: points [pass_start[k], pass_start[k + 1]), at least one point each, at most 255.
+  constexpr std::size_t kMaxPasses = 255;
+  max_entries = std::max({max_entries, std::size_t{1}, (n_tets * 4 + kMaxPasses - 1) / (kMaxPasses - 1)});
+  std::vector<std::size_t> pass_start{0};
+  std::vector<std::uint8_t> pass_of_point(n_points);
+  for (std::size_t p = 0, count = 0; p < n_points; ++p) {
+    if (p > pass_start.back() && count + per_point[p] > max_entries) pass_start.push_back(p), count = 0;
+    count += per_point[p];
+    pass_of_point[p] = static_cast<std::uint8_t>(pass_start.size() - 1);
+  }
+  pass_start.push_back(n_points);
+  std::vector<std::array<std::uint8_t, 2>> pass_of_tet(n_tets);
+  for (std::size_t t = 0; t < n_tets; ++t) {
+    const SortedCorners s = sorted_corners(mesh.tets[t]);
+    pass_of_tet[t] = {pass_of_point[s.v[0]], pass_of_point[s.v[1]]};
+  }
+  pass_of_point = std::vector<std::uint8_t>();
+  struct Entry {
+    std::int32_t b, c;
+    std::uint32_t record;
+    std::int32_t region;
+  };
+  const auto is_before = [](const Entry& x, const Entry& y) {
+    return x.b != y.b ? x.b < y.b : x.c != y.c ? x.c < y.c : x.record < y.record;
+  };
+  std::vector<Entry> entries;
+  std::vector<std::uint32_t> start;
+  for (std::size_t pass = 0; pass + 1 < pass_start.size(); ++pass) {
+    const std::size_t lo = pass_start[pass], hi = pass_start[pass + 1];
+    start.assign(hi - lo + 1, 0);
+    for (std::size_t p = lo; p < hi; ++p) start[p - lo + 1] = start[p - lo] + per_point[p];
+    entries.resize(start.back());
+    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    for (std::size_t t = 0; t < n_tets; ++t) {
+      const bool has_three = pass_of_tet[t][0] == pass, has_one = pass_of_tet[t][1] == pass;
+      if (!has_three && !has_one) continue;
+      const SortedCorners s = sorted_corners(mesh.tets[t]);
+      const std::int32_t region = model.element_region[t];
+      const auto record = [t, &s](int missing) {
+        return static_cast<std::uint32_t>(t * 4 + static_cast<std::size_t>(kFaceMissing[s.k[missing]]));
+      };
+      if (has_three) {
+        std::uint32_t& next = fill[static_cast<std::size_t>(s.v[0]) - lo];
+        entries[next++] = {s.v[1], s.v[2], record(3), region};
+        entries[next++] = {s.v[1], s.v[3], record(2), region};
+        entries[next++] = {s.v[2], s.v[3], record(1), region};
       }
-    // Per smallest corner: the faces' other two corners, sorted; equal neighbours are one face.
-    struct Keyed {
-      std::int32_t b, c;
-      std::uint32_t record;
-      bool operator<(const Keyed& o) const { return b != o.b ? b < o.b : c != o.c ? c < o.c : record < o.record; }
-    };
-    std::vector<Keyed> bucket;
+      if (has_one) entries[fill[static_cast<std::size_t>(s.v[1]) - lo]++] = {s.v[2], s.v[3], record(0), region};
+    }
     for (std::size_t p = 0; p + lo < hi; ++p) {
-      bucket.clear();
-      for (auto r = bucket_start[p]; r < bucket_start[p + 1]; ++r) {
-        const SortedFace s = sorted_face(mesh.tets[records[r] / 4], static_cast<int>(records[r] % 4));
-        bucket.push_back({s.b, s.c, records[r]});
+      Entry* begin = entries.data() + start[p];
+      Entry* end = entries.data() + start[p + 1];
+      // Insertion sort: buckets are small (a tet mesh has about 16 faces per smallest corner).
+      for (Entry* i = begin + (begin != end); i < end; ++i) {
+        const Entry e = *i;
+        Entry* j = i;
+        for (; j != begin && is_before(e, j[-1]); --j) *j = j[-1];
+        *j = e;
       }
-      std::sort(bucket.begin(), bucket.end());
-      for (std::size_t i = 0; i < bucket.size();) {
-        std::size_t j = i + 1;
-        while (j < bucket.size() && bucket[j].b == bucket[i].b && bucket[j].c == bucket[i].c) ++j;
-        const FaceRef first{static_cast<std::int32_t>(bucket[i].record / 4),
-                            static_cast<std::int32_t>(bucket[i].record % 4)};
+      for (Entry* i = begin; i != end;) {
+        Entry* j = i + 1;
+        while (j != end && j->b == i->b && j->c == i->c) ++j;
         if (j - i == 1) {
-          outer[model.element_region[first.element]].push_back(first);
+          kept.outer.push_back(i->record);
         } else if (j - i == 2) {
-          const FaceRef second{static_cast<std::int32_t>(bucket[i + 1].record / 4),
-                               static_cast<std::int32_t>(bucket[i + 1].record % 4)};
-          const int ra = model.element_region[first.element], rb = model.element_region[second.element];
-          if (ra != rb) between[std::make_pair(std::min(ra, rb), std::max(ra, rb))].push_back(ra < rb ? first : second);
+          const Entry& x = i[0];
+          const Entry& y = i[1];
+          if (x.region < y.region) kept.between.push_back({x.record, y.region});
+          if (y.region < x.region) kept.between.push_back({y.record, x.region});
         } else {
-          model.nonmanifold_faces += j - i;
+          nonmanifold += static_cast<std::size_t>(j - i);
         }
         i = j;
       }
     }
-    lo = hi;
   }
-  auto by_element = [](const FaceRef& x, const FaceRef& y) {
-    return x.element != y.element ? x.element < y.element : x.face < y.face;
-  };
-  std::vector<std::int32_t> parent(n_points, -1);
-  for (std::size_t r = 0; r < model.regions.size(); ++r) {
-    std::sort(outer[r].begin(), outer[r].end(), by_element);
+}
+
+FaceRef face_of(std::uint32_t record) {
+  return {static_cast<std::int32_t>(record / 4), static_cast<std::int32_t>(record % 4)};
+}
+
+void find_faces(const TetMesh& mesh, FeModel& model, std::size_t max_entries) {
+  KeptFaces kept;
+  match_faces(mesh, model, max_entries, kept, model.nonmanifold_faces);
+  // In record order the faces of every set come sorted by element, then face.
+  std::sort(kept.outer.begin(), kept.outer.end());
+  const std::size_t n_regions = model.regions.size();
+  std::vector<std::vector<FaceRef>> outer(n_regions);
+  for (const auto record : kept.outer) outer[model.element_region[record / 4]].push_back(face_of(record));
+  kept.outer = std::vector<std::uint32_t>();
+  std::vector<std::int32_t> parent(mesh.n_points(), -1), piece_of(mesh.n_points(), -1);
+  for (std::size_t r = 0; r < n_regions; ++r) {
     if (outer[r].empty()) continue;
     FaceSet all{"SURF_" + model.regions[r].name, static_cast<int>(r), -1, 0, std::move(outer[r])};
     for (const FaceRef f : all.faces) all.area += face_area(mesh, f);
-    std::vector<FaceSet> pieces = split_pieces(mesh, all, parent);
+    std::vector<FaceSet> pieces = split_pieces(mesh, all, parent, piece_of);
     model.boundaries.push_back(std::move(all));
     if (pieces.size() > 1)
       for (std::size_t k = 0; k < pieces.size(); ++k) {
         pieces[k].name = "SURF_" + model.regions[r].name + "_" + std::to_string(k + 1);
         pieces[k].piece = static_cast<int>(k) + 1;
-        std::sort(pieces[k].faces.begin(), pieces[k].faces.end(), by_element);
         model.boundaries.push_back(std::move(pieces[k]));
       }
   }
-  for (auto& [pair, faces] : between) {
-    std::sort(faces.begin(), faces.end(), by_element);
-    FaceSet set{"IFACE_" + model.regions[pair.first].name + "_" + model.regions[pair.second].name, pair.first,
-                pair.second, 0, std::move(faces)};
-    for (const FaceRef f : set.faces) set.area += face_area(mesh, f);
+  // Interfaces in ascending (a, b), each sorted by element and face.
+  std::sort(kept.between.begin(), kept.between.end(),
+            [&model](const KeptFaces::Between& x, const KeptFaces::Between& y) {
+              const int xa = model.element_region[x.record / 4], ya = model.element_region[y.record / 4];
+              return xa != ya ? xa < ya : x.other != y.other ? x.other < y.other : x.record < y.record;
+            });
+  for (std::size_t i = 0; i < kept.between.size();) {
+    const int a = model.element_region[kept.between[i].record / 4], b = kept.between[i].other;
+    FaceSet set{"IFACE_" + model.regions[a].name + "_" + model.regions[b].name, a, b, 0, {}};
+    for (;
+         i < kept.between.size() && kept.between[i].other == b && model.element_region[kept.between[i].record / 4] == a;
+         ++i) {
+      set.faces.push_back(face_of(kept.between[i].record));
+      set.area += face_area(mesh, set.faces.back());
+    }
     model.interfaces.push_back(std::move(set));
   }
-}
-
-std::vector<std::int32_t> sorted_unique(std::vector<std::int32_t> v) {
-  std::sort(v.begin(), v.end());
-  v.erase(std::unique(v.begin(), v.end()), v.end());
-  return v;
 }
 
 }  // namespace
@@ -346,7 +417,7 @@ FeModel build_fe_model(const TetMesh& mesh, const ModelSpec& spec) {
   assign_materials(mesh, spec, model);
   for (const auto& t : mesh.tets)
     if (!(signed_volume(mesh, t) > 0)) ++model.inverted_elements;
-  if (spec.with_faces) find_faces(mesh, model);
+  if (spec.with_faces) find_faces(mesh, model, spec.face_pass_entries);
   return model;
 }
 
@@ -371,14 +442,30 @@ std::vector<std::int32_t> nodes_of(const FeModel& model, const Region& region) {
 }
 
 std::vector<std::int32_t> nodes_of(const FeModel& model, const FaceSet& faces) {
+  const TetMesh& mesh = *model.mesh;
   std::vector<std::int32_t> out;
-  out.reserve(faces.faces.size() * 3);
   std::array<int, 6> nodes;
-  for (const FaceRef f : faces.faces) {
-    const int n = outward_face_nodes(*model.mesh, f, nodes);
-    out.insert(out.end(), nodes.begin(), nodes.begin() + n);
+  if (faces.faces.size() * 16 < mesh.n_points()) {  // a small set: sorting all its corners is cheaper
+    out.reserve(faces.faces.size() * 6);
+    for (const FaceRef f : faces.faces) {
+      const int n = outward_face_nodes(mesh, f, nodes);
+      out.insert(out.end(), nodes.begin(), nodes.begin() + n);
+    }
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
   }
-  return sorted_unique(std::move(out));
+  // A mark per point gathers each node once (a surface's node is on about six of its faces); only
+  // the distinct nodes are then sorted.
+  std::vector<char> is_used(mesh.n_points(), 0);
+  out.reserve(faces.faces.size() / 2 + 3);
+  for (const FaceRef f : faces.faces) {
+    const int n = outward_face_nodes(mesh, f, nodes);
+    for (int k = 0; k < n; ++k)
+      if (!is_used[nodes[k]]) is_used[nodes[k]] = 1, out.push_back(nodes[k]);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
 }
 
 }  // namespace core::fem

@@ -130,6 +130,9 @@ struct ModelSpec {
   std::vector<std::int32_t> element_material;
   std::vector<Material> element_materials;
   bool with_faces = true;  //!< compute boundaries and interfaces (false: element sets only)
+  //! Most faces held at once while matching faces (16 bytes each; more passes over the tets when
+  //! fewer): 2^20, 16 MiB, makes a 2.7M-tet mesh 11 passes.
+  std::size_t face_pass_entries = std::size_t{1} << 20;
 };
 
 //! \brief Regions, element sets, boundary and interface faces of `mesh`; `mesh`

@@ -2,6 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <map>
+#include <random>
+#include <set>
+
 #include "libcore/errors.h"
 
 namespace {
@@ -50,6 +55,96 @@ TEST(FeModel, TwoTetsTwoRegions) {
   const auto nodes = core::fem::nodes_of(model, model.interfaces[0]);
   EXPECT_EQ(nodes, (std::vector<std::int32_t>{1, 2, 3}));
   EXPECT_EQ(core::fem::nodes_of(model, model.regions[1]), (std::vector<std::int32_t>{0, 1, 2, 3}));
+}
+
+// A block of n^3 unit cubes, each cut into 6 tets around its diagonal, with a label per cube
+// (1..3 at random), the tets shuffled and each tet's corners rotated evenly (same orientation).
+core::TetMesh shuffled_block(int n, unsigned seed) {
+  core::TetMesh mesh;
+  const auto id = [n](int i, int j, int k) { return (k * (n + 1) + j) * (n + 1) + i; };
+  for (int k = 0; k <= n; ++k)
+    for (int j = 0; j <= n; ++j)
+      for (int i = 0; i <= n; ++i) mesh.points.push_back({double(i), double(j), double(k)});
+  std::mt19937 random(seed);
+  std::vector<std::pair<std::array<int, 4>, int>> tets;
+  static constexpr int kPaths[6][2] = {{1, 3}, {1, 5}, {2, 3}, {2, 6}, {4, 5}, {4, 6}};  // bits of x, y, z
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        const int label = 1 + static_cast<int>(random() % 3);
+        const auto corner = [&](int bits) { return id(i + (bits & 1), j + (bits >> 1 & 1), k + (bits >> 2 & 1)); };
+        for (const auto& path : kPaths)
+          tets.push_back({{corner(0), corner(path[0]), corner(path[1]), corner(7)}, label});
+      }
+  std::shuffle(tets.begin(), tets.end(), random);
+  for (auto& [t, label] : tets) {
+    if (volume(mesh, t) < 0) std::swap(t[2], t[3]);
+    for (auto r = random() % 3; r > 0; --r) t = {t[1], t[2], t[0], t[3]};  // an even permutation
+    mesh.tets.push_back(t);
+    mesh.tet_attributes.push_back(label);
+  }
+  mesh.n_tet_attributes = 1;
+  return mesh;
+}
+
+TEST(FeModel, FacesMatchABruteForceMapInAnyNumberOfPasses) {
+  const core::TetMesh mesh = shuffled_block(6, 11);
+  // Reference: every face by its sorted corners, with the tets (and their face numbers) holding it.
+  std::map<std::array<int, 3>, std::vector<FaceRef>> holders;
+  for (std::size_t t = 0; t < mesh.n_tets(); ++t)
+    for (int f = 0; f < 4; ++f) {
+      std::array<int, 3> key;
+      for (int c = 0; c < 3; ++c) key[c] = mesh.tets[t][core::fem::kAbaqusTetFaces[f][c]];
+      std::sort(key.begin(), key.end());
+      holders[key].push_back({static_cast<std::int32_t>(t), f});
+    }
+  const auto label = [&mesh](FaceRef f) { return static_cast<int>(mesh.region(f.element)); };
+  std::map<int, std::set<std::pair<int, int>>> outer;
+  std::map<std::pair<int, int>, std::set<std::pair<int, int>>> between;
+  for (const auto& [key, faces] : holders) {
+    ASSERT_LE(faces.size(), 2u);
+    if (faces.size() == 1) outer[label(faces[0])].insert({faces[0].element, faces[0].face});
+    if (faces.size() == 2 && label(faces[0]) != label(faces[1])) {
+      const FaceRef low = label(faces[0]) < label(faces[1]) ? faces[0] : faces[1];
+      const FaceRef high = label(faces[0]) < label(faces[1]) ? faces[1] : faces[0];
+      between[{label(low), label(high)}].insert({low.element, low.face});
+    }
+  }
+  ASSERT_EQ(outer.size(), 3u);
+  ASSERT_EQ(between.size(), 3u);
+  const auto as_pairs = [](const std::vector<FaceRef>& faces) {
+    std::vector<std::pair<int, int>> out;
+    for (const FaceRef f : faces) out.push_back({f.element, f.face});
+    return out;
+  };
+  for (const std::size_t entries : {std::size_t{1}, std::size_t{100}, std::size_t{1} << 20}) {
+    core::fem::ModelSpec spec;
+    spec.face_pass_entries = entries;
+    const auto model = core::fem::build_fe_model(mesh, spec);
+    EXPECT_EQ(model.nonmanifold_faces, 0u);
+    std::size_t wholes = 0;
+    for (const auto& set : model.boundaries) {
+      if (set.piece != 0) continue;
+      ++wholes;
+      const auto& expected = outer[model.regions[set.region].label];
+      EXPECT_EQ(as_pairs(set.faces), (std::vector<std::pair<int, int>>(expected.begin(), expected.end()))) << set.name;
+    }
+    EXPECT_EQ(wholes, 3u);
+    ASSERT_EQ(model.interfaces.size(), 3u) << entries;
+    for (const auto& set : model.interfaces) {
+      const auto& expected = between[{model.regions[set.region].label, model.regions[set.other_region].label}];
+      EXPECT_EQ(as_pairs(set.faces), (std::vector<std::pair<int, int>>(expected.begin(), expected.end()))) << set.name;
+      // Each face's area is 1/2 or sqrt(2)/2 here; the set's is their sum.
+      double area = 0;
+      for (const FaceRef f : set.faces) {
+        const auto& t = mesh.tets[f.element];
+        const auto& k = core::fem::kAbaqusTetFaces[f.face];
+        area += 0.5 * core::norm(core::cross(mesh.points[t[k[1]]] - mesh.points[t[k[0]]],
+                                             mesh.points[t[k[2]]] - mesh.points[t[k[0]]]));
+      }
+      EXPECT_NEAR(set.area, area, 1e-9) << set.name;
+    }
+  }
 }
 
 TEST(FeModel, OneRegionHasNoInterface) {

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <ostream>
 #include <string>
 #include <string_view>
@@ -21,6 +22,13 @@ enum class RealStyle { c, nastran };
 //! else the most precise that fits ("0.25" may become ".25" to save a column).
 //! \param[out] is_exact whether the text reads back to exactly `value`
 std::string real_text(double value, int width, RealStyle style, bool& is_exact);
+
+//! Room for any text real_text_into() writes.
+inline constexpr int kRealTextRoom = 48;
+
+//! real_text() without allocating (a deck holds millions of numbers): writes the text into `out`
+//! (kRealTextRoom chars) and returns its size.
+int real_text_into(double value, int width, RealStyle style, char* out, bool& is_exact);
 
 class DeckText {
  public:
@@ -58,10 +66,16 @@ class DeckText {
   }
   //! As real(), in at most `width` characters (real_text); counts the values that had to be rounded.
   DeckText& real_within(double value, int width) {
+    char text[kRealTextRoom];
     bool is_exact = true;
-    const std::string text = real_text(value, width, RealStyle::c, is_exact);
-    buffer_.append(text);
+    buffer_.append(text, static_cast<std::size_t>(real_text_into(value, width, RealStyle::c, text, is_exact)));
     if (!is_exact) ++rounded_;
+    maybe_flush();
+    return *this;
+  }
+  //! `n` blanks.
+  DeckText& blanks(int n) {
+    if (n > 0) buffer_.append(static_cast<std::size_t>(n), ' ');
     maybe_flush();
     return *this;
   }
@@ -122,48 +136,57 @@ inline void comment_lines(DeckText& text, std::string_view prefix, std::string_v
 
 namespace real_detail {
 
-// "1.5e-05" -> "1.5-5" (Nastran) or "1.5e-05" (C); "0.25" -> ".25"; Nastran adds a missing point.
-inline std::string compact(std::string_view text, RealStyle style) {
+// compact() into `out` (room for text.size() + 1 chars), without allocating; returns the size.
+inline int compact_into(std::string_view text, RealStyle style, char* out) {
   const auto e = text.find('e');
-  std::string mantissa(text.substr(0, e));
-  std::string exponent;
-  if (e != std::string_view::npos) {
-    std::string digits(text.substr(e + 2));
-    while (digits.size() > 1 && digits[0] == '0') digits.erase(0, 1);
-    exponent = (style == RealStyle::nastran ? "" : "e") + std::string(1, text[e + 1]) + digits;
+  std::string_view mantissa = text.substr(0, e);
+  int n = 0;
+  if (mantissa.size() > 2 && mantissa[0] == '0' && mantissa[1] == '.') {
+    mantissa.remove_prefix(1);
+  } else if (mantissa.size() > 3 && mantissa[0] == '-' && mantissa[1] == '0' && mantissa[2] == '.') {
+    out[n++] = '-';
+    mantissa.remove_prefix(2);
   }
-  if (style == RealStyle::nastran && mantissa.find('.') == std::string::npos) mantissa += '.';
-  if (mantissa.compare(0, 2, "0.") == 0 && mantissa.size() > 2) mantissa.erase(0, 1);
-  if (mantissa.compare(0, 3, "-0.") == 0 && mantissa.size() > 3) mantissa.erase(1, 1);
-  return mantissa + exponent;
+  for (const char c : mantissa) out[n++] = c;
+  if (style == RealStyle::nastran && mantissa.find('.') == std::string_view::npos) out[n++] = '.';
+  if (e != std::string_view::npos) {
+    if (style != RealStyle::nastran) out[n++] = 'e';
+    out[n++] = text[e + 1];
+    std::string_view digits = text.substr(e + 2);
+    while (digits.size() > 1 && digits[0] == '0') digits.remove_prefix(1);
+    for (const char c : digits) out[n++] = c;
+  }
+  return n;
 }
 
-inline std::string formatted(double value, std::chars_format format, int precision, RealStyle style) {
-  char digits[64];
-  const auto end = precision < 0 ? std::to_chars(digits, digits + sizeof digits, value, format).ptr
-                                 : std::to_chars(digits, digits + sizeof digits, value, format, precision).ptr;
-  return compact(std::string_view(digits, static_cast<std::size_t>(end - digits)), style);
+// to_chars' text of `value` in `format` (with `precision` digits, or the shortest when < 0) made
+// compact into `out`; -1 when to_chars has no room (a fixed text of a huge value: it fits no field).
+inline int formatted_into(double value, std::chars_format format, int precision, RealStyle style, char* out) {
+  char digits[kRealTextRoom - 8];
+  const auto [end, error] = precision < 0 ? std::to_chars(digits, digits + sizeof digits, value, format)
+                                          : std::to_chars(digits, digits + sizeof digits, value, format, precision);
+  if (error != std::errc()) return -1;
+  return compact_into(std::string_view(digits, static_cast<std::size_t>(end - digits)), style, out);
 }
 
 }  // namespace real_detail
 
-inline std::string real_text(double value, int width, RealStyle style, bool& is_exact) {
-  using real_detail::formatted;
+inline int real_text_into(double value, int width, RealStyle style, char* out, bool& is_exact) {
+  using real_detail::formatted_into;
   is_exact = true;
-  const auto fits = [width](const std::string& t) { return static_cast<int>(t.size()) <= width; };
-  if (std::string t = formatted(value, std::chars_format::general, -1, style); fits(t)) return t;
-  if (std::string t = formatted(value, std::chars_format::scientific, -1, style); fits(t)) return t;
+  const auto fits = [width](int size) { return size >= 0 && size <= width; };
+  // The shortest digits in C's %g form, else in scientific form: the first that fits is exact.
+  if (const int size = formatted_into(value, std::chars_format::general, -1, style, out); fits(size)) return size;
+  if (const int size = formatted_into(value, std::chars_format::scientific, -1, style, out); fits(size)) return size;
   // The shortest exact digits do not fit, so no text of `width` characters is exact: the one with
   // the most digits that fits. Precisions start from an estimate of what fits and go down.
   is_exact = false;
   const int sign = value < 0 ? 1 : 0;
-  std::string best;
-  int best_digits = 0;
+  int best = -1, best_digits = 0;
   const int scientific_start = width - sign - 2 - (style == RealStyle::nastran ? 3 : 4);
   for (int p = std::max(0, scientific_start + 1); p >= 0; --p) {
-    std::string t = formatted(value, std::chars_format::scientific, p, style);
-    if (fits(t)) {
-      best = std::move(t);
+    if (const int size = formatted_into(value, std::chars_format::scientific, p, style, out); fits(size)) {
+      best = size;
       best_digits = p + 1;
       break;
     }
@@ -171,15 +194,21 @@ inline std::string real_text(double value, int width, RealStyle style, bool& is_
   const double magnitude = std::abs(value);
   if (magnitude >= 1) {
     const int integer_digits = static_cast<int>(std::floor(std::log10(magnitude))) + 1;
+    char fixed[kRealTextRoom];
     for (int p = std::max(0, width - sign - 1 - integer_digits + 1); p >= 0; --p) {
-      std::string t = formatted(value, std::chars_format::fixed, p, style);
-      if (fits(t)) {
-        if (integer_digits + p > best_digits) best = std::move(t);
+      if (const int size = formatted_into(value, std::chars_format::fixed, p, style, fixed); fits(size)) {
+        if (integer_digits + p > best_digits) best = size, std::memcpy(out, fixed, static_cast<std::size_t>(size));
         break;
       }
     }
   }
-  return best.empty() ? formatted(value, std::chars_format::scientific, 0, style) : best;
+  return best >= 0 ? best : formatted_into(value, std::chars_format::scientific, 0, style, out);
+}
+
+inline std::string real_text(double value, int width, RealStyle style, bool& is_exact) {
+  char text[kRealTextRoom];
+  const int size = real_text_into(value, width, style, text, is_exact);
+  return std::string(text, static_cast<std::size_t>(std::max(size, 0)));
 }
 
 }  // namespace formats::detail

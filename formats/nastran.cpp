@@ -1,8 +1,12 @@
 #include "formats/nastran.h"
 
+#include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
+#include <initializer_list>
 #include <system_error>
 
 #include "formats/deck_text_detail.h"
@@ -23,90 +27,101 @@ struct Value {
 };
 
 // Writes one card, small field when every value fits 8 columns exactly, else
-// large field.
+// large field. Fields are formatted into fixed buffers: a deck has millions of cards.
 class CardWriter {
  public:
   explicit CardWriter(DeckText& text) : text_(text) {}
 
-  void card(std::string_view name, const std::vector<Value>& values) {
-    if (is_small_integers(values)) {  // the common case (CTETRA, PSOLID): no strings at all
+  void card(std::string_view name, std::initializer_list<Value> values) { card(name, values.begin(), values.size()); }
+  void card(std::string_view name, const std::vector<Value>& values) { card(name, values.data(), values.size()); }
+
+  void card(std::string_view name, const Value* values, std::size_t n) {
+    if (n > kMaxFields) throw core::OutputError("a card of more than 16 fields: " + std::string(name));
+    if (is_small_integers(values, n)) {  // the common case (CTETRA, PSOLID): no reals at all
       pad(name, 8);
-      for (std::size_t i = 0; i < values.size(); ++i) {
+      for (std::size_t i = 0; i < n; ++i) {
         if (i > 0 && i % 8 == 0) text_ << "\n+       ";
         if (values[i].kind == Field::blank) {
-          text_ << "        ";
+          text_.blanks(8);
         } else {
           char digits[24];
           const auto end = std::to_chars(digits, digits + sizeof digits, values[i].integer).ptr;
-          for (auto k = end - digits; k < 8; ++k) text_ << ' ';
-          text_ << std::string_view(digits, static_cast<std::size_t>(end - digits));
+          text_.blanks(8 - static_cast<int>(end - digits))
+              << std::string_view(digits, static_cast<std::size_t>(end - digits));
         }
       }
       text_ << '\n';
       return;
     }
     bool fits_small = true;
-    small_.clear();
-    for (const Value& v : values) {
-      bool is_exact = true;
-      small_.push_back(field_text(v, 8, is_exact));
-      if (!is_exact || small_.back().size() > 8) fits_small = false;
-    }
+    for (std::size_t i = 0; i < n && fits_small; ++i) fits_small = format(values[i], 8, fields_[i]);
     if (fits_small) {
-      write_fields(name, small_, 8, 8, "+");
+      write_fields(name, n, 8, 8, "+");
       return;
     }
-    large_.clear();
-    for (const Value& v : values) {
-      bool is_exact = true;
-      large_.push_back(field_text(v, 16, is_exact));
-      if (large_.back().size() > 16) throw core::OutputError("a value does not fit 16 columns: " + large_.back());
-      if (!is_exact) ++rounded_;
-    }
-    write_fields(std::string(name) + "*", large_, 16, 4, "*");
+    for (std::size_t i = 0; i < n; ++i)
+      if (!format(values[i], 16, fields_[i])) {
+        if (fields_[i].size > 16) throw core::OutputError("a value does not fit 16 columns: " + fields_[i].view());
+        ++rounded_;
+      }
+    write_fields(std::string(name) + "*", n, 16, 4, "*");
   }
 
   std::size_t rounded() const { return rounded_; }
 
  private:
-  static bool is_small_integers(const std::vector<Value>& values) {
-    for (const Value& v : values)
+  static constexpr std::size_t kMaxFields = 16;
+
+  struct FieldText {
+    char text[detail::kRealTextRoom];
+    int size = 0;
+    std::string view() const { return std::string(text, static_cast<std::size_t>(size)); }
+  };
+
+  static bool is_small_integers(const Value* values, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const Value& v = values[i];
       if (v.kind == Field::real || (v.kind == Field::integer && (v.integer > 99999999 || v.integer < -9999999)))
         return false;
+    }
     return true;
   }
-  static std::string field_text(const Value& v, int width, bool& is_exact) {
-    is_exact = true;
-    if (v.kind == Field::blank) return "";
-    if (v.kind == Field::integer) return std::to_string(v.integer);
-    return nastran_real(v.real, width, is_exact);
+
+  //! `v` in at most `width` columns into `out`; false when it does not fit exactly (out then holds
+  //! the rounded text for a real, the full text for an integer).
+  static bool format(const Value& v, int width, FieldText& out) {
+    out.size = 0;
+    if (v.kind == Field::blank) return true;
+    if (v.kind == Field::integer) {
+      out.size = static_cast<int>(std::to_chars(out.text, out.text + sizeof out.text, v.integer).ptr - out.text);
+      return out.size <= width;
+    }
+    bool is_exact = true;
+    out.size = detail::real_text_into(v.real, width, detail::RealStyle::nastran, out.text, is_exact);
+    return is_exact;
   }
 
   // Fields 2-9 (8 of `width` columns) on the first line, then continuation
   // lines starting with `marker`; large field puts 4 fields per line.
-  void write_fields(std::string_view name, const std::vector<std::string>& fields, int width, int per_line,
-                    std::string_view marker) {
+  void write_fields(std::string_view name, std::size_t n, int width, std::size_t per_line, std::string_view marker) {
     pad(name, 8);
-    for (std::size_t i = 0; i < fields.size(); ++i) {
-      if (i > 0 && i % static_cast<std::size_t>(per_line) == 0) {
+    for (std::size_t i = 0; i < n; ++i) {
+      if (i > 0 && i % per_line == 0) {
         text_ << '\n';
         pad(marker, 8);
       }
-      pad_right(fields[i], width);
+      text_.blanks(width - fields_[i].size)
+          << std::string_view(fields_[i].text, static_cast<std::size_t>(fields_[i].size));
     }
     text_ << '\n';
   }
   void pad(std::string_view s, int width) {
     text_ << s;
-    for (int i = static_cast<int>(s.size()); i < width; ++i) text_ << ' ';
-  }
-  void pad_right(std::string_view s, int width) {
-    for (int i = static_cast<int>(s.size()); i < width; ++i) text_ << ' ';
-    text_ << s;
+    text_.blanks(width - static_cast<int>(s.size()));
   }
 
   DeckText& text_;
-  std::vector<std::string> small_, large_;
+  std::array<FieldText, kMaxFields> fields_;
   std::size_t rounded_ = 0;
 };
 
@@ -151,18 +166,20 @@ void write_nastran_deck(const core::TetMesh& mesh, const core::fem::FeModel* mod
     cards.card("GRID",
                {integer(static_cast<long long>(i) + 1), {}, real(p.x * scale), real(p.y * scale), real(p.z * scale)});
   }
-  std::vector<Value> element;
+  std::array<Value, 12> element;  // EID, PID, 4 corners, 6 midside nodes
   for (std::size_t ri = 0; ri < model->regions.size(); ++ri) {
     const auto& r = model->regions[ri];
     text << "$ " << r.element_set() << '\n';
     for (std::size_t i = r.first; i < r.first + r.count; ++i) {
       const auto t = static_cast<std::size_t>(model->elements[i]);
       const long long pid = model->has_element_materials() ? model->element_material[t] + 1LL : region_pid[ri];
-      element.assign({integer(static_cast<long long>(t) + 1), integer(pid)});
-      for (int v : mesh.tets[t]) element.push_back(integer(v + 1LL));
+      std::size_t n = 0;
+      element[n++] = integer(static_cast<long long>(t) + 1);
+      element[n++] = integer(pid);
+      for (int v : mesh.tets[t]) element[n++] = integer(v + 1LL);
       if (mesh.is_quadratic())
-        for (int v : mesh.midside[t]) element.push_back(integer(v + 1LL));
-      cards.card("CTETRA", element);
+        for (int v : mesh.midside[t]) element[n++] = integer(v + 1LL);
+      cards.card("CTETRA", element.data(), n);
     }
   }
   auto material_card = [&cards](long long id, const core::fem::Material& m) {

@@ -48,6 +48,7 @@
 #include <utility>
 #include <vector>
 
+#include "formats/dicom_check_detail.h"
 #include "libcore/errors.h"
 #include "libcore/io/log.h"
 #include "libcore/volume/dense_block.h"
@@ -470,6 +471,7 @@ unsigned plausible_frames(const Header& h) {
 std::optional<Header> read_header(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in || !has_dicom_signature(in)) return std::nullopt;
+  detail::check_dicom_structure(path);
   in.clear();
   in.seekg(0);
   gdcm::Reader reader;
@@ -1119,6 +1121,7 @@ class Decoder {
 //! \throw core::UsageError for a keyword the DICOM dictionary does not know
 void keep_requested(const std::string& path, const std::vector<std::string>& keywords, std::map<std::string, std::string>& metadata) {
   if (keywords.empty()) return;
+  detail::check_dicom_structure(path);
   gdcm::Reader reader;
   reader.SetFileName(path.c_str());
   if (!reader.ReadUpToTag(kPixelData, std::set<gdcm::Tag>{kPixelData})) throw core::InputError("GDCM cannot read this file", {path});
@@ -1181,6 +1184,7 @@ std::optional<fs::path> resolve_component(const fs::path& folder, const std::str
 
 //! The files a DICOMDIR refers to; false when `path` is not a DICOMDIR.
 bool collect_dicomdir(const std::string& path, std::vector<std::string>& files, std::size_t& skipped) {
+  detail::check_dicom_structure(path);
   gdcm::Reader reader;
   reader.SetFileName(path.c_str());
   if (!reader.ReadUpToTag(kPixelData, std::set<gdcm::Tag>{kPixelData})) return false;
@@ -1280,6 +1284,7 @@ bool is_dicom_input(const std::string& path) {
   in.clear();
   in.seekg(0);
   if (!has_dicom_signature(in)) return false;
+  detail::check_dicom_structure(path);
   silence_gdcm();
   gdcm::Reader reader;
   reader.SetFileName(path.c_str());
@@ -1298,6 +1303,8 @@ DicomScan scan_dicom(const std::vector<std::string>& inputs) {
     std::optional<Header> h;
     try {
       h = read_header(file);
+    } catch (const core::InputError&) {
+      throw;  // a damaged file of the series (an element that does not fit): never a silent gap
     } catch (const std::exception&) {
       // GDCM may throw on a broken file; its message could quote a value, so only the file is named.
       core::log::warn("skipping a file GDCM cannot parse (" + file + ")");

@@ -11,6 +11,7 @@
 #include <iterator>
 #include <sstream>
 
+#include "formats/vdb_check_detail.h"
 #include "libcore/errors.h"
 #include "libcore/io/atomic_output.h"
 #include "libcore/io/log.h"
@@ -25,9 +26,10 @@ constexpr unsigned char vdb_magic[8] = {0x20, 0x42, 0x44, 0x56, 0, 0, 0, 0};
 
 // Metadata keys the writer owns; on reading they become geometry (or are OpenVDB's own).
 bool is_reserved_key(const std::string& key) {
-  static const char* const reserved[] = {"name", "class", "creator", "dimensions", "spacing", "origin",
-                                         "direction", "is_local_space", "is_saved_as_half_float",
-                                         "value_type", "vector_type", "medmesh_version"};
+  static const char* const reserved[] = {"name",       "class",          "creator",
+                                         "dimensions", "spacing",        "origin",
+                                         "direction",  "is_local_space", "is_saved_as_half_float",
+                                         "value_type", "vector_type",    "medmesh_version"};
   for (const char* r : reserved)
     if (key == r) return true;
   return key.rfind("file_", 0) == 0;  // statistics the OpenVDB writer adds (file_bbox_min ...)
@@ -85,8 +87,7 @@ std::string content_uuid(const std::string& bytes) {
   hex[12] = '8';  // RFC 9562 version 8 ("custom"), variant 10xx
   hex[16] = "89ab"[(hex[16] - '0') & 3];
   const std::string h(hex, 32);
-  return h.substr(0, 8) + "-" + h.substr(8, 4) + "-" + h.substr(12, 4) + "-" + h.substr(16, 4) + "-" +
-         h.substr(20, 12);
+  return h.substr(0, 8) + "-" + h.substr(8, 4) + "-" + h.substr(12, 4) + "-" + h.substr(16, 4) + "-" + h.substr(20, 12);
 }
 
 void make_uuid_deterministic(std::string& bytes) {
@@ -108,7 +109,8 @@ openvdb::Vec3d vec3(const std::array<double, 3>& a) { return {a[0], a[1], a[2]};
 
 // The geometry a linear transform describes: row a of OpenVDB's matrix is axis a times its spacing.
 core::GridGeometry geometry_of(const openvdb::math::Transform& transform, const std::string& name) {
-  if (!transform.isLinear()) throw core::InputError("grid transform is not linear (frustum maps are not supported)", {name});
+  if (!transform.isLinear())
+    throw core::InputError("grid transform is not linear (frustum maps are not supported)", {name});
   const openvdb::math::Mat4d m = transform.baseMap()->getAffineMap()->getMat4();
   core::GridGeometry g;
   for (int axis = 0; axis < 3; ++axis) {
@@ -232,6 +234,8 @@ core::Volume read_vdb(std::istream& in, const std::string& name) {
   std::string bytes(reinterpret_cast<const char*>(head), sizeof head);
   bytes.append(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
   if (has_content_uuid(bytes)) check_content_uuid(bytes, name);
+  detail::check_vdb_stream(bytes, name,
+                           [](const std::string& type) { return openvdb::Metadata::isRegisteredType(type); });
   std::istringstream whole(std::move(bytes), std::ios::binary);
   // OpenVDB does not check the stream after each read: on a truncated file it goes on with garbage
   // counts (48 s on a 200-byte file). Exceptions stop it at the first read past the end.
@@ -246,7 +250,11 @@ core::Volume read_vdb(std::istream& in, const std::string& name) {
     throw core::InputError("VDB file ends early", {name});
   }
   if (!grids) throw core::InputError("VDB file holds no grid", {name});
-  return volume_from(pick_grid(*grids, name), name);
+  try {
+    return volume_from(pick_grid(*grids, name), name);
+  } catch (const openvdb::Exception& error) {  // e.g. a singular map, found when it is inverted
+    throw core::InputError(std::string("cannot read VDB: ") + error.what(), {name});
+  }
 }
 
 core::Volume read_vdb(const std::string& path) {

@@ -16,7 +16,7 @@ configure_file(${PROJECT_SOURCE_DIR}/libcore/version.h.in ${CMAKE_CURRENT_BINARY
 # sparse volume the .vdb reader builds.
 # The readers are listed, not globbed: formats/ also holds writers and pages that need more of libcore.
 set(MEDMESH_FUZZ_FORMATS)
-foreach(name ply tetgen vtk_legacy vtu metaimage nifti nrrd dicom dicom_list vdb voxel_data header_text fem_tables)
+foreach(name ply tetgen vtk_legacy vtu metaimage nifti nrrd dicom dicom_check dicom_list vdb vdb_check voxel_data header_text fem_tables)
   list(APPEND MEDMESH_FUZZ_FORMATS ${PROJECT_SOURCE_DIR}/formats/${name}.cpp)
 endforeach()
 add_library(medmesh_fuzz_parsers STATIC

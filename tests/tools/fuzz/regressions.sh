@@ -51,6 +51,10 @@ default_name() {
   esac
 }
 
+# 1 GB of address space: a reader that allocates what a lying header states fails here, and its
+# bad_alloc (exit 3) is a finding too, as is anything but 0 or 2 from the volume readers.
+ulimit -v 1048576
+
 count=0
 for folder in "$regressions"/*/; do
   target=$(basename "$folder")
@@ -65,7 +69,8 @@ for folder in "$regressions"/*/; do
     "$tool" "$path" --json >"$WORK/.out" 2>"$WORK/.err" || status=$?
     case $status in
       0) ;;
-      2 | 3) [ "$(wc -l <"$WORK/.err")" -eq 1 ] && grep -q "^$tool: error: " "$WORK/.err" ||
+      3) [ "$tool" = volinfo ] && fail "volinfo on $(basename "$input") exited 3: $(cat "$WORK/.err")" ;&
+      2) [ "$(wc -l <"$WORK/.err")" -eq 1 ] && grep -q "^$tool: error: " "$WORK/.err" ||
           fail "$tool on $(basename "$input"): expected one error line, got: $(cat "$WORK/.err")" ;;
       *) fail "$tool on $(basename "$input") exited $status: $(tail -3 "$WORK/.err")" ;;
     esac

@@ -54,8 +54,8 @@ for f in study.csv study.html failed.txt; do [ -s "results/qc/$f" ] || fail "no 
 
 # The failures: p6 (its volume) and p5's empty tissue, with the tools' errors, listed and first.
 [ "$(json results/p6/spleen/status.json 'j["ok"]')" = False ] || fail "p6 did not fail"
-# dcm2vol's error line, or its crash (GDCM's assertions abort on some truncated files).
-grep -q "dcm2vol: error\|dcm2vol: .*crashed: signal" results/p6/volume.status.json ||
+# dcm2vol's error line (GDCM's assertions aborted on truncated files before they were checked).
+grep -q "dcm2vol: error" results/p6/volume.status.json ||
   fail "p6's error is not dcm2vol's: $(cat results/p6/volume.status.json)"
 grep -q "step volseg failed for tissue nothing" results/p5/nothing/status.json ||
   fail "p5/nothing's error is not named: $(cat results/p5/nothing/status.json)"

@@ -136,7 +136,9 @@ std::string ds(const std::vector<double>& values) {
 }
 double parsed(double v) { return std::stod(ds({v})); }
 
-Vec cross(const Vec& a, const Vec& b) { return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}; }
+Vec cross(const Vec& a, const Vec& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
 Vec add(const Vec& a, const Vec& b, double s) { return {a[0] + s * b[0], a[1] + s * b[1], a[2] + s * b[2]}; }
 
 //! A synthetic single-frame series; slice k lies at origin + offset(k) * normal.
@@ -147,16 +149,18 @@ struct Series {
   int columns = 5, rows = 4, slices = 6;
   std::array<double, 6> orientation{1, 0, 0, 0, 1, 0};
   Vec origin{-100.5, 20.25, 30};
-  double row_spacing = 0.75;     // PixelSpacing[0]: between rows, along j
-  double column_spacing = 0.5;   // PixelSpacing[1]: between columns, along i
+  double row_spacing = 0.75;    // PixelSpacing[0]: between rows, along j
+  double column_spacing = 0.5;  // PixelSpacing[1]: between columns, along i
   double slice_spacing = 2.5;
-  std::vector<double> offsets;   // along the normal, mm; default k * slice_spacing
+  std::vector<double> offsets;  // along the normal, mm; default k * slice_spacing
   unsigned bits_allocated = 16, bits_stored = 16, high_bit = 15;
   bool is_signed = false;
   std::string photometric = "MONOCHROME2";
   std::function<std::pair<double, double>(int)> rescale;  // slope, intercept of slice k; none: no attributes
-  std::function<std::int64_t(int, int, int)> value = [](int i, int j, int k) { return (i * 7 + j * 13 + k * 31) % 211; };
-  std::uint64_t garbage = 0;     // bits set outside BitsStored/HighBit (overlays), to be masked
+  std::function<std::int64_t(int, int, int)> value = [](int i, int j, int k) {
+    return (i * 7 + j * 13 + k * 31) % 211;
+  };
+  std::uint64_t garbage = 0;  // bits set outside BitsStored/HighBit (overlays), to be masked
 
   Vec row() const { return {orientation[0], orientation[1], orientation[2]}; }
   Vec column() const { return {orientation[3], orientation[4], orientation[5]}; }
@@ -239,7 +243,8 @@ gdcm::DataSet slice_dataset(const Series& s, int k) {
 
 //! Writes the series into `folder`, in shuffled order under names that sort neither by position
 //! nor by InstanceNumber; returns the file of each slice.
-std::vector<std::string> write_series(const std::string& folder, const Series& s, TS::TSType ts = TS::ExplicitVRLittleEndian) {
+std::vector<std::string> write_series(const std::string& folder, const Series& s,
+                                      TS::TSType ts = TS::ExplicitVRLittleEndian) {
   std::vector<int> names(static_cast<std::size_t>(s.slices)), writing(names.size());
   std::iota(names.begin(), names.end(), 0);
   std::iota(writing.begin(), writing.end(), 0);
@@ -317,7 +322,8 @@ core::InputError input_error(Read read) {
 }
 
 void expect_no_phi(const std::string& text, const std::string& where) {
-  for (const char* phi : kPhi) EXPECT_EQ(text.find(phi), std::string::npos) << where << " shows '" << phi << "': " << text;
+  for (const char* phi : kPhi)
+    EXPECT_EQ(text.find(phi), std::string::npos) << where << " shows '" << phi << "': " << text;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -432,15 +438,17 @@ TEST(DicomSeries, GantryTiltGivesAShearedGridThroughThePositions) {
   const std::string err = testing::internal::GetCapturedStderr();
   EXPECT_NE(err.find("sheared"), std::string::npos) << err;
   for (int k = 0; k < tilted.slices; ++k)
-    expect_near(v.geometry.to_world(1, 1, k), add(add(tilted.position(k), {0, 1, 0}, 0.5 * k + 0.75), {1, 0, 0}, 0.5), 1e-9,
-                "tilted slice " + std::to_string(k));
+    expect_near(v.geometry.to_world(1, 1, k), add(add(tilted.position(k), {0, 1, 0}, 0.5 * k + 0.75), {1, 0, 0}, 0.5),
+                1e-9, "tilted slice " + std::to_string(k));
 }
 
 TEST(DicomSeries, Signed16BitValues) {
   test::TempDir dir;
   Series s;
   s.is_signed = true;
-  s.value = [](int i, int j, int k) { return static_cast<std::int64_t>((i * 7919 + j * 104729 + k * 1299709) % 65536) - 32768; };
+  s.value = [](int i, int j, int k) {
+    return static_cast<std::int64_t>((i * 7919 + j * 104729 + k * 1299709) % 65536) - 32768;
+  };
   write_series(dir.path(), s);
   const core::DenseVolume v = read_folder(dir.path());
   expect_series(v, s);
@@ -565,7 +573,9 @@ void expect_lossy_copy_close(TS::TSType ts, unsigned bits) {
   s.bits_stored = bits;
   s.high_bit = bits - 1;
   const double top = bits > 8 ? 4000 : 250;
-  s.value = [top](int i, int j, int k) { return static_cast<std::int64_t>(top * (0.2 + 0.6 * (i + j + 5 * k) / 102.0)); };
+  s.value = [top](int i, int j, int k) {
+    return static_cast<std::int64_t>(top * (0.2 + 0.6 * (i + j + 5 * k) / 102.0));
+  };
   const std::vector<std::string> files = write_series(raw.path(), s);
   for (std::size_t k = 0; k < files.size(); ++k)
     ASSERT_TRUE(transcode(files[k], lossy.file("j" + std::to_string(k)), ts)) << TS::GetTSString(ts);
@@ -573,7 +583,8 @@ void expect_lossy_copy_close(TS::TSType ts, unsigned bits) {
   const core::DenseVolume copy = read_folder(lossy.path());
   ASSERT_EQ(copy.image.size(), original.image.size());
   double worst = 0;
-  for (std::size_t v = 0; v < copy.image.size(); ++v) worst = std::max(worst, std::abs(double(copy.image[v]) - original.image[v]));
+  for (std::size_t v = 0; v < copy.image.size(); ++v)
+    worst = std::max(worst, std::abs(double(copy.image[v]) - original.image[v]));
   EXPECT_LE(worst, 0.02 * top) << TS::GetTSString(ts);
   EXPECT_EQ(copy.metadata.at("dicom.transfer_syntax"), TS::GetTSString(ts));
   EXPECT_EQ(copy.geometry.size, original.geometry.size);
@@ -607,7 +618,9 @@ TEST(DicomMultiFrame, EnhancedMrPerFrameGroups) {
     const Vec p = s.position(k);
     const auto [slope, intercept] = s.rescale(k);
     per_frame.push_back(item([&](Builder& b) {
-      b.sequence(0x0020, 0x9113, {item([&](Builder& p2) { p2.text(0x0020, 0x0032, gdcm::VR::DS, ds({p[0], p[1], p[2]})); })})
+      b.sequence(0x0020, 0x9113, {item([&](Builder& p2) {
+                   p2.text(0x0020, 0x0032, gdcm::VR::DS, ds({p[0], p[1], p[2]}));
+                 })})
           .sequence(0x0028, 0x9145, {item([&](Builder& t) {
                       t.text(0x0028, 0x1052, gdcm::VR::DS, ds({intercept}))
                           .text(0x0028, 0x1053, gdcm::VR::DS, ds({slope}))
@@ -618,10 +631,12 @@ TEST(DicomMultiFrame, EnhancedMrPerFrameGroups) {
   }
   const gdcm::DataSet shared = item([&](Builder& b) {
     b.sequence(0x0028, 0x9110, {item([&](Builder& m) {
-                 m.text(0x0028, 0x0030, gdcm::VR::DS, ds({s.row_spacing, s.column_spacing})).text(0x0018, 0x0050, gdcm::VR::DS, "9");
+                 m.text(0x0028, 0x0030, gdcm::VR::DS, ds({s.row_spacing, s.column_spacing}))
+                     .text(0x0018, 0x0050, gdcm::VR::DS, "9");
                })})
         .sequence(0x0020, 0x9116, {item([&](Builder& o) {
-                    o.text(0x0020, 0x0037, gdcm::VR::DS, ds(std::vector<double>(s.orientation.begin(), s.orientation.end())));
+                    o.text(0x0020, 0x0037, gdcm::VR::DS,
+                           ds(std::vector<double>(s.orientation.begin(), s.orientation.end())));
                   })});
   });
   Builder b = common_attributes(s.uid, "MR", "1.2.840.10008.5.1.4.1.1.4.1", s.uid + ".1");
@@ -671,8 +686,11 @@ TEST(DicomMultiFrame, BinarySegmentationAsLabels) {
   for (std::size_t f = 0; f < frames.size(); ++f) {
     const Vec p = add(origin, {0, 0, 1}, frames[f].slice * spacing);
     per_frame.push_back(item([&](Builder& b) {
-      b.sequence(0x0020, 0x9113, {item([&](Builder& q) { q.text(0x0020, 0x0032, gdcm::VR::DS, ds({p[0], p[1], p[2]})); })})
-          .sequence(0x0062, 0x000a, {item([&](Builder& q) { q.us(0x0062, 0x000b, static_cast<unsigned>(frames[f].segment)); })});
+      b.sequence(0x0020, 0x9113, {item([&](Builder& q) {
+                   q.text(0x0020, 0x0032, gdcm::VR::DS, ds({p[0], p[1], p[2]}));
+                 })})
+          .sequence(0x0062, 0x000a,
+                    {item([&](Builder& q) { q.us(0x0062, 0x000b, static_cast<unsigned>(frames[f].segment)); })});
     }));
     for (int j = 0; j < rows; ++j)
       for (int i = 0; i < columns; ++i)
@@ -685,11 +703,15 @@ TEST(DicomMultiFrame, BinarySegmentationAsLabels) {
     b.sequence(0x0028, 0x9110, {item([&](Builder& m) {
                  m.text(0x0028, 0x0030, gdcm::VR::DS, "0.5\\0.25").text(0x0018, 0x0088, gdcm::VR::DS, ds({spacing}));
                })})
-        .sequence(0x0020, 0x9116, {item([&](Builder& o) { o.text(0x0020, 0x0037, gdcm::VR::DS, "1\\0\\0\\0\\1\\0"); })});
+        .sequence(0x0020, 0x9116,
+                  {item([&](Builder& o) { o.text(0x0020, 0x0037, gdcm::VR::DS, "1\\0\\0\\0\\1\\0"); })});
   });
-  const gdcm::DataSet liver = item([](Builder& b) { b.us(0x0062, 0x0004, 1).text(0x0062, 0x0005, gdcm::VR::LO, "liver"); });
-  const gdcm::DataSet tumour = item([](Builder& b) { b.us(0x0062, 0x0004, 2).text(0x0062, 0x0005, gdcm::VR::LO, "tumour"); });
-  Builder b = common_attributes("1.2.826.0.1.3680043.10.1001.77", "SEG", "1.2.840.10008.5.1.4.1.1.66.4", "1.2.826.0.1.3680043.10.1001.77.1");
+  const gdcm::DataSet liver =
+      item([](Builder& b) { b.us(0x0062, 0x0004, 1).text(0x0062, 0x0005, gdcm::VR::LO, "liver"); });
+  const gdcm::DataSet tumour =
+      item([](Builder& b) { b.us(0x0062, 0x0004, 2).text(0x0062, 0x0005, gdcm::VR::LO, "tumour"); });
+  Builder b = common_attributes("1.2.826.0.1.3680043.10.1001.77", "SEG", "1.2.840.10008.5.1.4.1.1.66.4",
+                                "1.2.826.0.1.3680043.10.1001.77.1");
   b.text(0x0028, 0x0008, gdcm::VR::IS, std::to_string(frames.size()))
       .us(0x0028, 0x0002, 1)
       .text(0x0028, 0x0004, gdcm::VR::CS, "MONOCHROME2")
@@ -962,6 +984,54 @@ TEST(DicomBadInput, TruncatedPixelData) {
   expect_no_phi(e.message(), "error");
 }
 
+// Debian's GDCM asserts (SIGABRT) on a file cut inside an element, and allocates and zero-fills
+// whatever length an element declares: every element is checked against the file first. A series
+// file cut anywhere is an error naming it (the pixel data's own message once the cut reaches it).
+TEST(DicomBadInput, FileCutAtAnyByteIsAnErrorNamingIt) {
+  for (TS::TSType ts : {TS::ExplicitVRLittleEndian, TS::ImplicitVRLittleEndian, TS::ExplicitVRBigEndian}) {
+    test::TempDir dir;
+    Series s;
+    s.slices = 2;
+    const std::vector<std::string> files = write_series(dir.path(), s, ts);
+    const std::string bytes = test::read_file(files[1]);
+    std::size_t structure = 0, pixels = 0;
+    for (std::size_t cut = 132; cut < bytes.size(); cut += 7) {
+      test::write_file(files[1], bytes.substr(0, cut));
+      try {
+        const formats::DicomScan scan = formats::scan_dicom({dir.path()});
+        formats::read_dicom_series(scan, 1, {});
+        // A cut exactly between elements before the image attributes leaves a file without an image.
+        EXPECT_EQ(scan.skipped_files, 1u) << "cut at " << cut << " was read as a whole series";
+      } catch (const core::InputError& e) {
+        EXPECT_EQ(e.where().path, files[1]) << e.what();
+        const std::string what = e.what();
+        structure += what.find("corrupt DICOM file") != std::string::npos;
+        pixels += what.find("truncated pixel data") != std::string::npos;
+      }
+    }
+    EXPECT_GT(structure, (bytes.size() - 132) / 7 / 2) << TS::GetTSString(ts);
+    EXPECT_GT(pixels, 0u);
+  }
+}
+
+TEST(DicomBadInput, ElementLongerThanTheFileRefusedBeforeGdcm) {
+  test::TempDir dir;
+  Series s;
+  s.slices = 1;
+  const std::vector<std::string> files = write_series(dir.path(), s);
+  std::string bytes = test::read_file(files[0]);
+  // (0028,0010) Rows, explicit VR little endian: a 16-bit length after "US".
+  const std::size_t at = bytes.find(std::string("\x28\x00\x10\x00US", 6));
+  ASSERT_NE(at, std::string::npos);
+  bytes[at + 6] = '\xff';
+  bytes[at + 7] = '\xff';
+  test::write_file(files[0], bytes);
+  const core::InputError e = input_error([&] { formats::scan_dicom({dir.path()}); });
+  EXPECT_EQ(e.where().path, files[0]);
+  EXPECT_EQ(e.where().byte, static_cast<std::int64_t>(at));
+  EXPECT_NE(std::string(e.what()).find("element (0028,0010) declares 65535 bytes"), std::string::npos) << e.what();
+}
+
 TEST(DicomBadInput, OverMaxVoxelsRefusedBeforeAllocating) {
   test::TempDir dir;
   Series s;
@@ -1014,7 +1084,12 @@ TEST(DicomBadInput, RgbRefusedSayingSo) {
   s.slices = 1;
   gdcm::DataSet d = slice_dataset(s, 0);
   Builder b;
-  b.us(0x0028, 0x0002, 3).text(0x0028, 0x0004, gdcm::VR::CS, "RGB").us(0x0028, 0x0100, 8).us(0x0028, 0x0101, 8).us(0x0028, 0x0102, 7).us(0x0028, 0x0006, 0);
+  b.us(0x0028, 0x0002, 3)
+      .text(0x0028, 0x0004, gdcm::VR::CS, "RGB")
+      .us(0x0028, 0x0100, 8)
+      .us(0x0028, 0x0101, 8)
+      .us(0x0028, 0x0102, 7)
+      .us(0x0028, 0x0006, 0);
   b.pixels(std::string(5 * 4 * 3, '\x10'), gdcm::VR::OB);
   for (const gdcm::DataElement& de : b.get().GetDES()) d.Replace(de);
   ASSERT_TRUE(write_dicom(dir.file("rgb.dcm"), d));
@@ -1040,7 +1115,8 @@ TEST(DicomBadInput, DifferentOrientationsInOneSeries) {
 
 std::string pydicom_files() {
   std::string out;
-  if (!test::run_python("import pydicom.data, os\nprint(os.path.join(os.path.dirname(pydicom.data.__file__), 'test_files'))\n", &out))
+  if (!test::run_python(
+          "import pydicom.data, os\nprint(os.path.join(os.path.dirname(pydicom.data.__file__), 'test_files'))\n", &out))
     return {};
   while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
   return out;
@@ -1103,8 +1179,8 @@ a.tofile(sys.argv[3])
 )PY";
   test::write_file(dir.file("decode.py"), script);
   Reference r;
-  const test::CommandResult result = test::run(std::string(test::python) + " '" + dir.file("decode.py") + "' '" + file + "' '" +
-                                               dir.file("geometry.txt") + "' '" + dir.file("values.f64") + "'");
+  const test::CommandResult result = test::run(std::string(test::python) + " '" + dir.file("decode.py") + "' '" + file +
+                                               "' '" + dir.file("geometry.txt") + "' '" + dir.file("values.f64") + "'");
   EXPECT_EQ(result.exit_code, 0) << result.err;
   if (result.exit_code != 0) return r;
   std::istringstream geometry(test::read_file(dir.file("geometry.txt")));
@@ -1151,16 +1227,20 @@ void expect_same_as_pydicom(const std::string& ours, const std::string& referenc
     int frame = r.frames == 1 ? 0 : -1;
     const core::Vec3 w = v.geometry.to_world(0, 0, k);
     for (int f = 0; f < r.frames && frame < 0; ++f)
-      if (std::abs(w[0] - r.positions[f][0]) + std::abs(w[1] - r.positions[f][1]) + std::abs(w[2] - r.positions[f][2]) < 1e-4) frame = f;
+      if (std::abs(w[0] - r.positions[f][0]) + std::abs(w[1] - r.positions[f][1]) + std::abs(w[2] - r.positions[f][2]) <
+          1e-4)
+        frame = f;
     ASSERT_GE(frame, 0) << "slice " << k << " matches no pydicom frame position";
     if (r.has_geometry) expect_near(w, r.positions[frame], 1e-6, "origin of slice " + std::to_string(k));
     std::size_t differing = 0;
     for (std::size_t p = 0; p < n; ++p) {
       const double expected = r.values[frame * n + p];
       const std::size_t voxel = static_cast<std::size_t>(k) * n + p;
-      const double actual = v.kind == core::VolumeKind::labels ? static_cast<double>(v.labels[voxel]) : static_cast<double>(v.image[voxel]);
+      const double actual = v.kind == core::VolumeKind::labels ? static_cast<double>(v.labels[voxel])
+                                                               : static_cast<double>(v.image[voxel]);
       if (static_cast<float>(expected) != static_cast<float>(actual) && differing++ < 5)
-        ADD_FAILURE() << ours << ": pixel " << p << " of slice " << k << " is " << actual << ", pydicom says " << expected;
+        ADD_FAILURE() << ours << ": pixel " << p << " of slice " << k << " is " << actual << ", pydicom says "
+                      << expected;
     }
     EXPECT_EQ(differing, 0u) << ours << " slice " << k;
   }
@@ -1183,7 +1263,9 @@ TEST_F(DicomPydicom, ExplicitLittleEndian) {
   expect_same_as_pydicom(file("MR_small.dcm"), file("MR_small.dcm"));
   expect_same_as_pydicom(file("MR_small_padded.dcm"), file("MR_small_padded.dcm"));
 }
-TEST_F(DicomPydicom, ImplicitLittleEndian) { expect_same_as_pydicom(file("MR_small_implicit.dcm"), file("MR_small_implicit.dcm")); }
+TEST_F(DicomPydicom, ImplicitLittleEndian) {
+  expect_same_as_pydicom(file("MR_small_implicit.dcm"), file("MR_small_implicit.dcm"));
+}
 TEST_F(DicomPydicom, ExplicitBigEndian) {
   expect_same_as_pydicom(file("MR_small_bigendian.dcm"), file("MR_small_bigendian.dcm"));
   expect_same_as_pydicom(file("MR_small_expb.dcm"), file("MR_small_expb.dcm"));
@@ -1192,7 +1274,9 @@ TEST_F(DicomPydicom, RleLossless) {
   expect_same_as_pydicom(file("MR_small_RLE.dcm"), file("MR_small_RLE.dcm"));
   expect_same_as_pydicom(file("MR_small_RLE.dcm"), file("MR_small.dcm"));
 }
-TEST_F(DicomPydicom, DeflatedExplicitLittleEndian) { expect_same_as_pydicom(file("image_dfl.dcm"), file("image_dfl.dcm")); }
+TEST_F(DicomPydicom, DeflatedExplicitLittleEndian) {
+  expect_same_as_pydicom(file("image_dfl.dcm"), file("image_dfl.dcm"));
+}
 TEST_F(DicomPydicom, JpegLsLosslessAgainstItsUncompressedTwin) {
   expect_same_as_pydicom(file("MR_small_jpeg_ls_lossless.dcm"), file("MR_small.dcm"));
 }
@@ -1249,7 +1333,8 @@ TEST_F(DicomPydicom, DicomDirSeriesMatchPydicom) {
   std::string out;
   ASSERT_TRUE(test::run_python(R"PY(
 import os, pydicom
-root = ')PY" + file("dicomdirtests") + R"PY('
+root = ')PY" + file("dicomdirtests") +
+                                   R"PY('
 d = pydicom.dcmread(os.path.join(root, 'DICOMDIR'))
 uids = set()
 for record in d.DirectoryRecordSequence:

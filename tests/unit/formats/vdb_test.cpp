@@ -3,8 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <openvdb/io/File.h>
 #include <openvdb/io/Stream.h>
 
+#include <cstring>
 #include <sstream>
 
 #include "libcore/errors.h"
@@ -92,10 +94,14 @@ TEST(Vdb, GeometryFromTheTransformAlone) {
   auto grid = openvdb::FloatGrid::create(0.0f);
   grid->tree().setValue(openvdb::Coord(4, 5, 6), 2.5f);
   openvdb::math::Mat4d m = openvdb::math::Mat4d::identity();
-  m(0, 0) = 0; m(0, 1) = 2;   // axis i along +y, 2 mm
-  m(1, 0) = -3; m(1, 1) = 0;  // axis j along -x, 3 mm
+  m(0, 0) = 0;
+  m(0, 1) = 2;  // axis i along +y, 2 mm
+  m(1, 0) = -3;
+  m(1, 1) = 0;  // axis j along -x, 3 mm
   m(2, 2) = 0.5;
-  m(3, 0) = 10; m(3, 1) = 20; m(3, 2) = 30;
+  m(3, 0) = 10;
+  m(3, 1) = 20;
+  m(3, 2) = 30;
   grid->setTransform(openvdb::math::Transform::createLinearTransform(m));
   std::ostringstream out(std::ios::binary);
   openvdb::io::Stream(out).write(openvdb::GridCPtrVec{grid});
@@ -165,6 +171,67 @@ TEST(Vdb, ChangedByteOfAMedmeshFileIsRefused) {
       EXPECT_NE(std::string(error.what()).find("content hash"), std::string::npos) << at << ": " << error.what();
     }
   }
+}
+
+// Files of OpenVDB's own file writer (what other programs write): grid offsets, delayed-load
+// metadata, blosc chunks, random UUIDs; float, int32 and half-float grids, tiles among leaves.
+std::string written_by_openvdb(openvdb::GridBase::Ptr grid, const test::TempDir& dir) {
+  const std::string path = dir.file("foreign.vdb");
+  openvdb::io::File(path).write(openvdb::GridPtrVec{grid});
+  return test::read_file(path);
+}
+
+openvdb::FloatGrid::Ptr foreign_image(bool as_half) {
+  core::ensure_openvdb();
+  auto grid = openvdb::FloatGrid::create(0.0f);
+  grid->setName("density");
+  for (int i = 0; i < 40; ++i)
+    for (int j = 0; j < 9; ++j) grid->tree().setValue(openvdb::Coord(i, j, 3), 0.25f * static_cast<float>(i * j + 1));
+  grid->tree().addTile(2, openvdb::Coord(128, 0, 0), 7.5f, true);  // a 128^3 tile of one value
+  grid->setSaveFloatAsHalf(as_half);                               // quarters up to 90 are exact in half floats
+  return grid;
+}
+
+TEST(Vdb, FilesOfOpenVdbsOwnWriterAreRead) {
+  test::TempDir dir;
+  for (bool as_half : {false, true}) {
+    const core::Volume v = from_bytes(written_by_openvdb(foreign_image(as_half), dir));
+    EXPECT_EQ(v.kind(), core::VolumeKind::image);
+    EXPECT_EQ(v.geometry().size, (std::array<int, 3>{256, 128, 128}));
+    EXPECT_EQ(v.value(39, 8, 3), 0.25 * (39 * 8 + 1)) << as_half;
+    EXPECT_EQ(v.value(5, 2, 3), 0.25 * 11);
+    EXPECT_EQ(v.value(200, 100, 100), 7.5);
+    EXPECT_EQ(v.value(5, 2, 4), 0.0);
+  }
+  auto labels = openvdb::Int32Grid::create(0);
+  labels->tree().setValue(openvdb::Coord(2, 3, 4), 9);
+  labels->fill(openvdb::CoordBBox(openvdb::Coord(10, 0, 0), openvdb::Coord(19, 9, 9)), 4, true);
+  const core::Volume l = from_bytes(written_by_openvdb(labels, dir));
+  EXPECT_EQ(l.kind(), core::VolumeKind::labels);
+  EXPECT_EQ(l.label_counts(), (std::map<std::int32_t, std::size_t>{{4, 1000}, {9, 1}}));
+}
+
+// A file that is not medmesh's has no content hash: its structure is checked before OpenVDB,
+// which trusts every size. Each 4- and 8-byte field overwritten with a lying size must be read or
+// refused with an InputError naming the file (OpenVDB alone allocated the sizes, or aborted).
+TEST(Vdb, LyingSizesInAForeignFileAreRefused) {
+  test::TempDir dir;
+  const std::string whole = written_by_openvdb(foreign_image(false), dir);
+  std::size_t refused = 0, tried = 0;
+  for (std::size_t at = 8; at + 8 <= whole.size(); at += at < 700 ? 1 : 5) {
+    for (const std::int64_t lie : {std::int64_t(0x7fffffff), std::int64_t(-1), -(std::int64_t(1) << 30)}) {
+      std::string changed = whole;
+      std::memcpy(&changed[at], &lie, lie == 0x7fffffff ? 4 : 8);
+      ++tried;
+      try {
+        from_bytes(changed);
+      } catch (const core::InputError& error) {
+        EXPECT_EQ(error.where().path, "test.vdb");
+        ++refused;
+      }
+    }
+  }
+  EXPECT_GT(refused, tried / 2);
 }
 
 TEST(Vdb, UnwritableTargetIsAnOutputError) {

@@ -108,7 +108,6 @@ void write_meshview_page(const core::ViewScene& scene, const PageOptions& option
   emit_until(out, page, at, "SCRIPTS");
   for (const char* name : {"three.js", "OrbitControls.js", "meshview.js"})
     out << "<script>\n" << asset(name) << "\n</script>\n";
-  out << "<script>MV.finish();</script>\n";
   out.write(page.data() + at, static_cast<std::streamsize>(page.size() - at));
   if (!out) throw core::OutputError("cannot write the page");
 }

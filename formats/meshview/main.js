@@ -87,8 +87,8 @@ MV.start = function () {
   MV.started = true;
 };
 
-// Called by the page's last script, when everything has been read: the interior's controls, the
-// parameters that need it, the scripted interaction, then the ready signal.
+// After the first draw, everything having been read: the interior's controls, the parameters that
+// need it, the scripted interaction, then the ready signal.
 MV.finish = function () {
   if (!MV.started) return;
   MV.mark('interior');  // the parser has read the whole page
@@ -358,6 +358,7 @@ MV.setView = function (app, name) {
 };
 
 MV.redraw = function (app) {
+  MV.redraws = (MV.redraws || 0) + 1;
   var stage = MV.byId('stage').getBoundingClientRect();
   MV.lastStageSize = stage.width + 'x' + stage.height;  // drawn at this size: no redraw on resize
   if (app.has3d) {
@@ -514,6 +515,7 @@ MV.writeSummary = function (app) {
   if (MV.colourBar) s.colour_bar = MV.colourBar;
   s.notes = d.notes;
   s.timings = MV.timings;
+  s.redraws = MV.redraws;
   MV.byId('meshview-summary').textContent = JSON.stringify(s);
   MV.byId('status').textContent = (s.tets ? s.tets + ' tets  ' : '') + (s.triangles ? s.triangles + ' triangles' : '') +
     (s.slice ? '  ' + s.slice.view + ' ' + s.slice.index + '/' + (s.slice.count - 1) : '');
@@ -555,11 +557,15 @@ MV.fail = function (error) {
   MV.started = false;
 };
 
+// Every array is read before the scripts (formats/meshview_page.cpp), so the interior's controls
+// go live at once: a separate script after this one let Chromium render a frame in between, which
+// for the frog was seconds of SwiftShader before the page was ready.
 try {
   MV.start();
 } catch (error) {
   MV.fail(error);
 }
+MV.finish();
 // Headless browsers may size the window after the first layout: redraw whenever the stage changes.
 MV.lastStageSize = '';
 MV.onStageResize = function () {

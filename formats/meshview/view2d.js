@@ -18,7 +18,15 @@ MV.Volume = function (entry) {
   this.direction = entry.direction;
   this.isLabels = entry.kind === 'labels';
   var n = this.size[0] * this.size[1] * this.size[2];
-  this.values = this.isLabels ? MV.decodeRuns(MV.array(entry.values), MV.array(entry.lengths), n) : MV.array(entry.values);
+  // Decoded when a slice is first drawn or probed: a 3-D first view of the frog need not wait for
+  // its 32 million voxels.
+  var decoded = null, labels = this.isLabels;
+  Object.defineProperty(this, 'values', {
+    get: function () {
+      if (!decoded) decoded = labels ? MV.decodeRuns(MV.array(entry.values), MV.array(entry.lengths), n) : MV.array(entry.values);
+      return decoded;
+    }
+  });
   this.strides = [1, this.size[0], this.size[0] * this.size[1]];
   // M = direction * diag(spacing) and its inverse, row-major
   var d = this.direction, s = this.spacing;

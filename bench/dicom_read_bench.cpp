@@ -1,4 +1,5 @@
-// Times formats::scan_dicom and formats::read_dicom_series on one DICOM series (bench/dicom runs it
+// Times formats::scan_dicom and formats::read_dicom_volume (the sparse read dcm2vol does) on one DICOM
+// series (bench/dicom runs it
 // under GNU time for the peak memory). Prints one JSON object:
 // {"files":, "voxels":, "pixel_bytes":, "dense_bytes":, "scan_s":, "read_s":, "checksum":}
 #include <chrono>
@@ -7,6 +8,7 @@
 
 #include "formats/dicom.h"
 #include "libcore/errors.h"
+#include "libcore/volume/volume.h"
 
 int main(int argc, char** argv) {
   if (argc != 2) {
@@ -18,12 +20,15 @@ int main(int argc, char** argv) {
     const auto start = clock::now();
     const formats::DicomScan scan = formats::scan_dicom({argv[1]});
     const auto scanned = clock::now();
-    const core::DenseVolume volume = formats::read_dicom_series(scan, 1, {});
+    const core::Volume volume = formats::read_dicom_volume(scan, 1, {});
     const auto read = clock::now();
     // A checksum keeps the read from being optimised away and shows the values are there.
     double checksum = 0;
-    for (std::size_t i = 0; i < volume.image.size(); i += 4099) checksum += volume.image[i];
-    const std::size_t voxels = volume.geometry.voxel_count();
+    const core::GridGeometry& g = volume.geometry();
+    for (int k = 0; k < g.size[2]; k += 7)
+      for (int j = 0; j < g.size[1]; j += 13)
+        for (int i = 0; i < g.size[0]; i += 17) checksum += volume.value(i, j, k);
+    const std::size_t voxels = g.voxel_count();
     std::printf("{\"files\": %zu, \"voxels\": %zu, \"pixel_bytes\": %zu, \"dense_bytes\": %zu, \"scan_s\": %.4f, \"read_s\": %.4f, "
                 "\"checksum\": %.1f}\n",
                 scan.files[0].size(), voxels, voxels * 2, voxels * sizeof(float),

@@ -77,10 +77,8 @@ bool is_uuid_at(const std::string& bytes, std::size_t at) {
 // (1), then the UUID as 36 characters. It is random per write; make it a function of the content.
 constexpr std::size_t uuid_at = 21;
 
-std::string content_uuid(const std::string& bytes) {
-  constexpr std::size_t at = uuid_at;
-  const std::uint64_t a = fnv1a(bytes, at + 36, 0xcbf29ce484222325ULL);
-  const std::uint64_t b = fnv1a(bytes, at + 36, 0x84222325cbf29ce4ULL);
+// The two hashes as a version-8 UUID's text.
+std::string uuid_of(std::uint64_t a, std::uint64_t b) {
   char hex[33];
   std::snprintf(hex, sizeof hex, "%016llx%016llx", static_cast<unsigned long long>(a),
                 static_cast<unsigned long long>(b));
@@ -89,6 +87,57 @@ std::string content_uuid(const std::string& bytes) {
   const std::string h(hex, 32);
   return h.substr(0, 8) + "-" + h.substr(8, 4) + "-" + h.substr(12, 4) + "-" + h.substr(16, 4) + "-" + h.substr(20, 12);
 }
+
+constexpr std::uint64_t seed_a = 0xcbf29ce484222325ULL, seed_b = 0x84222325cbf29ce4ULL;
+
+std::string content_uuid(const std::string& bytes) {
+  constexpr std::size_t at = uuid_at;
+  return uuid_of(fnv1a(bytes, at + 36, seed_a), fnv1a(bytes, at + 36, seed_b));
+}
+
+//! Passes bytes on to `to` while hashing those after the UUID, as content_uuid does, and keeping the
+//! header: a file is then written without a copy of it in memory, its UUID patched in at the end.
+class TailHasher : public std::streambuf {
+ public:
+  explicit TailHasher(std::streambuf* to) : to_(to) {}
+  std::string uuid() const { return uuid_of(a_, b_); }
+  const std::string& header() const { return header_; }
+
+ protected:
+  std::streamsize xsputn(const char* s, std::streamsize n) override {
+    hash(s, static_cast<std::size_t>(n));
+    return to_->sputn(s, n);
+  }
+  int_type overflow(int_type c) override {
+    if (traits_type::eq_int_type(c, traits_type::eof())) return traits_type::not_eof(c);
+    const char ch = traits_type::to_char_type(c);
+    hash(&ch, 1);
+    return traits_type::eq_int_type(to_->sputc(ch), traits_type::eof()) ? traits_type::eof() : c;
+  }
+  pos_type seekoff(off_type off, std::ios_base::seekdir dir, std::ios_base::openmode) override {
+    if (off == 0 && dir == std::ios_base::cur) return pos_type(static_cast<off_type>(position_));
+    return pos_type(off_type(-1));
+  }
+
+ private:
+  void hash(const char* s, std::size_t n) {
+    constexpr std::uint64_t prime = 0x100000001b3ULL;
+    std::size_t i = 0;
+    for (; i < n && position_ < uuid_at + 36; ++i, ++position_) header_ += s[i];
+    std::uint64_t a = a_, b = b_;
+    for (; i < n; ++i) {
+      const auto byte = static_cast<unsigned char>(s[i]);
+      a = (a ^ byte) * prime;
+      b = (b ^ byte) * prime;
+    }
+    a_ = a, b_ = b;
+    position_ += n - std::min(n, i);
+  }
+
+  std::streambuf* to_;
+  std::string header_;
+  std::uint64_t a_ = seed_a, b_ = seed_b, position_ = 0;
+};
 
 void make_uuid_deterministic(std::string& bytes) {
   if (!is_uuid_at(bytes, uuid_at)) throw core::OutputError("unexpected VDB header layout (no UUID at byte 21)");
@@ -281,21 +330,39 @@ void write_vdb(const core::Volume& volume, std::ostream& out, const VdbWriteOpti
   meta.insertMeta("origin", openvdb::Vec3DMetadata(vec3(g.origin)));
   meta.insertMeta("direction", openvdb::StringMetadata(direction_text(g.direction)));
 
-  std::ostringstream buffer(std::ios::binary);
   try {
     openvdb::GridCPtrVec grids{grid->copyGridReplacingMetadata(meta)};
+    if (options.is_seekable) {
+      // Straight to the file, hashed on the way; the UUID is written over OpenVDB's random one last.
+      const std::streampos start = out.tellp();
+      TailHasher hasher(out.rdbuf());
+      std::ostream through(&hasher);
+      openvdb::io::Stream(through).write(grids);
+      through.flush();
+      if (!is_uuid_at(hasher.header(), uuid_at))
+        throw core::OutputError("unexpected VDB header layout (no UUID at byte 21)");
+      if (!through) throw core::OutputError("cannot write the VDB data");
+      const std::streampos end = out.tellp();
+      out.seekp(start + static_cast<std::streamoff>(uuid_at));
+      out.write(hasher.uuid().data(), 36);
+      out.seekp(end);
+      return;
+    }
+    std::ostringstream buffer(std::ios::binary);
     openvdb::io::Stream(buffer).write(grids);
+    std::string bytes = buffer.str();
+    make_uuid_deterministic(bytes);
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
   } catch (const openvdb::Exception& error) {
     throw core::OutputError(std::string("cannot encode VDB: ") + error.what());
   }
-  std::string bytes = buffer.str();
-  make_uuid_deterministic(bytes);
-  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
 }
 
 void write_vdb(const core::Volume& volume, const std::string& path, const VdbWriteOptions& options) {
   core::io::AtomicOutput out(path, /*is_binary=*/true);
-  write_vdb(volume, out.stream(), options);
+  VdbWriteOptions write = options;
+  write.is_seekable = !out.is_stdout();  // a file: no copy of it in memory
+  write_vdb(volume, out.stream(), write);
   out.commit();
 }
 

@@ -22,6 +22,9 @@ namespace formats {
 
 struct VdbWriteOptions {
   std::string provenance;  //!< "medmesh X.Y.Z: TOOL ARGS..." (Args::provenance())
+  //! The stream can seek back (a file): written straight through, without a copy of the file in
+  //! memory. Otherwise (a pipe, stdout) the file is put together in memory first.
+  bool is_seekable = false;
 };
 
 //! True when the file starts with the VDB magic number.

@@ -134,6 +134,13 @@ print("compared %d files three ways" % len(files(one)))
 sys.exit(1 if bad else 0)
 PY
 
+# One key for peak memory in every report: each tool's and each tissue's report.json.
+if grep -rl "peak_memory_kb" one >/dev/null; then fail "peak_memory_kb in: $(grep -rl peak_memory_kb one)"; fi
+for report in one/*.json one/organs/spleen/*.json one/thesis/spleen/*.json; do
+  case $report in *.time.json) continue ;; esac
+  grep -q '"peak_memory_bytes"' "$report" || fail "$report states no peak_memory_bytes"
+done
+
 # The scan: every file the runs made (not the input series), for each value as text in any case,
 # UTF-16 (either byte order) and hex; the birth date as a number of its own.
 scan() {

@@ -6,16 +6,13 @@
 #include <fstream>
 #include <vector>
 
+#include "formats/text_detail.h"
 #include "libcore/errors.h"
 
 namespace formats {
 namespace {
 
-std::string trim(const std::string& text) {
-  const auto begin = text.find_first_not_of(" \t\r");
-  if (begin == std::string::npos) return "";
-  return text.substr(begin, text.find_last_not_of(" \t\r") - begin + 1);
-}
+using detail::trim;
 
 std::vector<std::string> split_csv(const std::string& line, const core::Location& where) {
   std::vector<std::string> fields;

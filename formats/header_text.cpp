@@ -44,19 +44,6 @@ std::vector<HeaderLine> read_header_lines(const std::string& path, bool stops_at
   return lines;
 }
 
-std::string trim(const std::string& text) {
-  const auto first = text.find_first_not_of(" \t\r\n");
-  if (first == std::string::npos) return {};
-  const auto last = text.find_last_not_of(" \t\r\n");
-  return text.substr(first, last - first + 1);
-}
-
-std::string lowercase(std::string text) {
-  for (char& c : text)
-    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
-  return text;
-}
-
 bool parse_numbers(const std::string& text, std::vector<double>& numbers) {
   numbers.clear();
   std::string token;

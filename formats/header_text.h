@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "formats/text_detail.h"
+
 namespace formats::detail {
 
 struct HeaderLine {
@@ -20,8 +22,6 @@ struct HeaderLine {
 std::vector<HeaderLine> read_header_lines(const std::string& path, bool stops_at_blank,
                                           bool (*is_last)(const std::string& line), std::uint64_t& data_offset);
 
-std::string trim(const std::string& text);
-std::string lowercase(std::string text);
 //! Every number of `text`, separated by white space, commas or parentheses. False when a token is
 //! not a finite number.
 bool parse_numbers(const std::string& text, std::vector<double>& numbers);

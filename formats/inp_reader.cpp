@@ -9,6 +9,7 @@
 #include <string_view>
 #include <unordered_map>
 
+#include "formats/text_detail.h"
 #include "libcore/errors.h"
 #include "libcore/io/log.h"
 
@@ -17,29 +18,16 @@ namespace {
 
 constexpr int max_include_depth = 16;
 
-std::string upper(std::string_view text) {
-  std::string s(text);
-  for (char& c : s)
-    if (c >= 'a' && c <= 'z') c = static_cast<char>(c - 'a' + 'A');
-  return s;
-}
-
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
-  return s;
-}
-
 // The comma-separated fields of a line, trimmed; a trailing comma gives no
 // empty last field.
 std::vector<std::string_view> fields_of(std::string_view line, bool& ends_with_comma) {
   std::vector<std::string_view> fields;
-  line = trim(line);
+  line = detail::trim_view(line);
   ends_with_comma = !line.empty() && line.back() == ',';
   if (ends_with_comma) line.remove_suffix(1);
   while (true) {
     const auto comma = line.find(',');
-    fields.push_back(trim(line.substr(0, comma)));
+    fields.push_back(detail::trim_view(line.substr(0, comma)));
     if (comma == std::string_view::npos) break;
     line.remove_prefix(comma + 1);
   }
@@ -60,12 +48,13 @@ Keyword parse_keyword(std::string_view line) {
   bool unused = false;
   const std::vector<std::string_view> fields = fields_of(line.substr(1), unused);
   Keyword k;
-  for (const char c : upper(fields[0]))
+  for (const char c : detail::uppercase(fields[0]))
     if (c != ' ' && c != '\t') k.name += c;
   for (std::size_t i = 1; i < fields.size(); ++i) {
     const auto eq = fields[i].find('=');
-    const std::string key = upper(trim(fields[i].substr(0, eq)));
-    std::string value = eq == std::string_view::npos ? std::string() : std::string(trim(fields[i].substr(eq + 1)));
+    const std::string key = detail::uppercase(detail::trim_view(fields[i].substr(0, eq)));
+    std::string value =
+        eq == std::string_view::npos ? std::string() : std::string(detail::trim_view(fields[i].substr(eq + 1)));
     if (value.size() >= 2 && value.front() == '"' && value.back() == '"') value = value.substr(1, value.size() - 2);
     if (!key.empty()) k.params[key] = value;
   }
@@ -76,7 +65,7 @@ Keyword parse_keyword(std::string_view line) {
 // (H), modified (M), incompatible (I) and coupled temperature (T) variants; 0
 // for any other type.
 int tet_nodes_of(const std::string& type) {
-  const std::string t = upper(type);
+  const std::string t = detail::uppercase(type);
   auto is_variant = [&](const std::string& base) {
     if (t.compare(0, base.size(), base) != 0) return false;
     return t.find_first_not_of("HMIT", base.size()) == std::string::npos;
@@ -108,7 +97,7 @@ class InpParser {
     while (std::getline(in, line)) {
       ++number;
       where_ = core::Location::at_line(path, number);
-      const std::string_view text = trim(line);
+      const std::string_view text = detail::trim_view(line);
       if (text.empty() || text.compare(0, 2, "**") == 0) continue;
       if (text.front() == '*') {
         finish_element();
@@ -153,7 +142,7 @@ class InpParser {
     } else if (k.name == "ELEMENT") {
       element_nodes_ = tet_nodes_of(k.get("TYPE"));
       if (element_nodes_ == 0) {
-        ++skipped_[upper(k.get("TYPE"))];
+        ++skipped_[detail::uppercase(k.get("TYPE"))];
         block_ = Block::skipped_element;
         return;
       }
@@ -249,7 +238,7 @@ class InpParser {
         current_set_->ids.push_back(integer(field, "element id"));
         continue;
       }
-      const auto it = sets_.find(upper(field));
+      const auto it = sets_.find(detail::uppercase(field));
       if (it == sets_.end()) fail("unknown element set '" + std::string(field) + "'");
       const std::vector<std::int64_t> members = it->second.ids;  // a copy: the set may be this one
       current_set_->ids.insert(current_set_->ids.end(), members.begin(), members.end());
@@ -258,7 +247,7 @@ class InpParser {
 
   ElementSet& set_named(const std::string& name) {
     if (name.empty()) fail("empty set name");
-    auto [it, is_new] = sets_.try_emplace(upper(name));
+    auto [it, is_new] = sets_.try_emplace(detail::uppercase(name));
     if (is_new) {
       it->second.name = name;
       set_order_.push_back(it->first);
@@ -306,7 +295,7 @@ std::vector<std::pair<int, const ElementSet*>> region_sets(const std::map<std::s
   if (!chosen.empty()) return chosen;
   for (const auto* list : {&sections, &element_elsets}) {
     for (std::size_t i = 0; i < list->size(); ++i)
-      chosen.emplace_back(static_cast<int>(i + 1), &sets.at(upper((*list)[i])));
+      chosen.emplace_back(static_cast<int>(i + 1), &sets.at(detail::uppercase((*list)[i])));
     if (!chosen.empty()) return chosen;
   }
   return chosen;
@@ -343,7 +332,7 @@ core::TetMesh InpParser::mesh(std::vector<InpRegion>* regions) {
     for (const auto& [region, set] : chosen) {
       if (regions) regions->push_back({region, set->name});
       // TISSUE_<name> sets name their regions (tet2fem writes them so); other sets by themselves.
-      const bool is_tissue = upper(set->name).compare(0, 7, "TISSUE_") == 0;
+      const bool is_tissue = detail::uppercase(set->name).compare(0, 7, "TISSUE_") == 0;
       mesh.region_names[region] = is_tissue ? set->name.substr(7) : set->name;
       for (const std::int64_t id : set->ids) {
         const auto it = element_index_.find(id);

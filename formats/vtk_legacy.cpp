@@ -1,4 +1,5 @@
 #include "formats/vtk_legacy.h"
+#include "formats/text_detail.h"
 #include "formats/vtk_detail.h"
 
 #include "libcore/io/atomic_output.h"
@@ -293,19 +294,8 @@ using vtk_detail::VtkCells;
 
 bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f'; }
 
-std::string lowercase(std::string_view text) {
-  std::string lower(text);
-  for (char& c : lower)
-    if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
-  return lower;
-}
-
-std::string uppercase(std::string_view text) {
-  std::string upper(text);
-  for (char& c : upper)
-    if (c >= 'a' && c <= 'z') c = static_cast<char>(c - 'a' + 'A');
-  return upper;
-}
+using detail::lowercase;
+using detail::uppercase;
 
 // VTK legacy names may not hold whitespace; VTK writes such bytes (and '%') as %XX.
 std::string encode_name(const std::string& name) {

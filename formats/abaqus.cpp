@@ -2,7 +2,6 @@
 
 #include "formats/deck_text_detail.h"
 #include "libcore/errors.h"
-#include "libcore/io/log.h"
 
 namespace formats {
 namespace {
@@ -109,11 +108,7 @@ void write_abaqus_deck(const core::TetMesh& mesh, const core::fem::FeModel* mode
     }
   write_materials(text, *model);
   text.flush();
-  if (text.rounded() > 0)
-    core::log::warn(std::to_string(text.rounded()) +
-                    " values need more than the 20 characters CalculiX reads and were "
-                    "rounded to the digits that fit (" +
-                    path + ")");
+  detail::warn_rounded(text.rounded(), "the 20 characters CalculiX reads", path);
 }
 
 }  // namespace formats

@@ -13,6 +13,8 @@
 #include <string>
 #include <string_view>
 
+#include "libcore/io/log.h"
+
 namespace formats::detail {
 
 //! How a real is spelt: C's "1.5e-05", or Nastran's "1.5-5" (a decimal point always present).
@@ -120,6 +122,14 @@ void integer_lines(DeckText& text, std::size_t count, int per_line, long long of
     text.integer(static_cast<long long>(next(i)) + offset);
     text << ((i + 1) % static_cast<std::size_t>(per_line) == 0 || i + 1 == count ? "\n" : ", ");
   }
+}
+
+//! Says that `count` values of the deck `path` did not fit `limit` ("Nastran's 16 columns") exactly
+//! and were rounded; nothing when there were none.
+inline void warn_rounded(std::size_t count, std::string_view limit, const std::string& path) {
+  if (count > 0)
+    core::log::warn(std::to_string(count) + " values need more than " + std::string(limit) +
+                    " and were rounded to the digits that fit (" + path + ")");
 }
 
 //! Provenance text as comment lines with `prefix` ("** ", "$ ", "! ").

@@ -11,7 +11,6 @@
 
 #include "formats/deck_text_detail.h"
 #include "libcore/errors.h"
-#include "libcore/io/log.h"
 
 namespace formats {
 namespace {
@@ -208,11 +207,7 @@ void write_nastran_deck(const core::TetMesh& mesh, const core::fem::FeModel* mod
   }
   text << "ENDDATA\n";
   text.flush();
-  if (cards.rounded() > 0)
-    core::log::warn(std::to_string(cards.rounded()) +
-                    " values need more than Nastran's 16 columns and were "
-                    "rounded to the digits that fit (" +
-                    path + ")");
+  detail::warn_rounded(cards.rounded(), "Nastran's 16 columns", path);
 }
 
 }  // namespace formats

@@ -1,8 +1,16 @@
 // Tet measures computed by the page, for compact pages (libcore/view/view_scene.h): the formulas
-// of libcore/tetmesh/tet_quality.cpp (tetquality's numbers), in double precision from the page's
-// single-precision points. Entries marked "computed" get their values here, all four at once.
+// of libcore/tetmesh/tet_quality.cpp (tetquality's numbers), in double precision from the points
+// and what single precision lost of them (float32 alone moved the frog's smallest dihedral angle
+// from 15.0 to 14.4 degrees). Entries marked "computed" get their values here, all four at once.
 MV.computeMeasures = function (mesh) {
-  var P = MV.array(mesh.points), T = MV.array(mesh.tets), n = T.length / 4;
+  var P32 = MV.array(mesh.points), T = MV.array(mesh.tets), n = T.length / 4;
+  var P = new Float64Array(P32.length);
+  if (mesh.point_residuals !== undefined) {
+    var R = MV.array(mesh.point_residuals);
+    for (var j = 0; j < P.length; j++) P[j] = P32[j] + R[j];
+  } else {
+    P.set(P32);
+  }
   var minD = new Float32Array(n), maxD = new Float32Array(n), alpha = new Float32Array(n), volume = new Float32Array(n);
   var degrees = 180 / Math.PI, nx = [0, 0, 0, 0], ny = [0, 0, 0, 0], nz = [0, 0, 0, 0], len = [0, 0, 0, 0];
   for (var t = 0; t < n; t++) {

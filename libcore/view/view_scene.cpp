@@ -43,6 +43,18 @@ TypedArray points_array(const std::vector<Vec3>& points) {
   return typed(ArrayType::f32, xyz.data(), xyz.size());
 }
 
+// What single precision lost of each coordinate (p - float(p), itself as a float): with the points
+// array it gives the coordinates to about 48 bits, enough for a compact page to compute the
+// measures of the frog's smallest tets as tetquality does.
+TypedArray point_residuals(const std::vector<Vec3>& points) {
+  std::vector<float> r;
+  r.reserve(3 * points.size());
+  for (const Vec3& p : points)
+    for (const double c : {p.x, p.y, p.z})
+      r.push_back(static_cast<float>(c - static_cast<double>(static_cast<float>(c))));
+  return typed(ArrayType::f32, r.data(), r.size());
+}
+
 template <std::size_t N>
 TypedArray index_array(const std::vector<std::array<int, N>>& cells) {
   std::vector<std::uint32_t> flat;
@@ -358,7 +370,10 @@ void ViewScene::add_tet_mesh(const TetMesh& input, const std::vector<MeshField>&
                                      : typed(ArrayType::u32, boundary.tet.data(), boundary.tet.size()),
                           true)}}},
       {"compact", is_compact}};
-  if (is_compact) m["point_ids"] = add_array(encode_delta(order.old_point), true);  // the file's numbers
+  if (is_compact) {
+    m["point_ids"] = add_array(encode_delta(order.old_point), true);  // the file's numbers
+    m["point_residuals"] = add_array(point_residuals(mesh.points), true);
+  }
   nlohmann::json measures = nlohmann::json::array();
   const std::pair<const char*, double TetMetrics::*> shipped[] = {{"min_dihedral", &TetMetrics::min_dihedral},
                                                                   {"max_dihedral", &TetMetrics::max_dihedral},

@@ -57,8 +57,8 @@ core::cli::Spec spec() {
               "wanted minimum dihedral angle, degrees, in [0, 60]: the sliver "
               "removal (and --exude) aim at it")
       .option("max-dihedral", kDefaults.max_dihedral,
-              "wanted maximum dihedral angle, degrees, in [90, 180] (180 = "
-              "none): the sliver removal improves the worse end of each tet")
+              "wanted maximum dihedral angle, degrees, in [90, 180] (180 = none; 0 = 180 - "
+              "--min-dihedral, 150 at its default): the sliver removal improves the worse end of each tet")
       .option("shape-passes", kDefaults.shape_passes,
               "passes of shape smoothing (optimal Delaunay positions, kept where "
               "they raise the radius ratio) before the sliver removal")
@@ -329,10 +329,10 @@ void run(const core::cli::Args& args, core::cli::Report& report) {
     tries.push_back(entry);
   }
   const core::MeshTry& best = result.tries[result.best_try];
-  if (best.max_dihedral > params.max_dihedral)
+  if (best.max_dihedral > result.criteria.max_dihedral)
     core::log::warn("maximum dihedral angle " + core::cli::format_number(best.max_dihedral, 4) + " deg after " +
                     std::to_string(result.tries.size()) + " tries, above --max-dihedral " +
-                    core::cli::format_number(params.max_dihedral) + " (" + where + ")");
+                    core::cli::format_number(result.criteria.max_dihedral) + " (" + where + ")");
   if (best.min_dihedral < params.min_dihedral)
     core::log::warn("minimum dihedral angle " + core::cli::format_number(best.min_dihedral, 4) + " deg after " +
                     std::to_string(result.tries.size()) + " tries, below --min-dihedral " +
@@ -352,7 +352,7 @@ void run(const core::cli::Args& args, core::cli::Report& report) {
                                         {"cell_size", used.cell_size},
                                         {"label_cell_size", label_cell_size},
                                         {"min_dihedral", params.min_dihedral},
-                                        {"max_dihedral", params.max_dihedral},
+                                        {"max_dihedral", used.max_dihedral},
                                         {"surface_error", result.surface_error},
                                         {"thin_size", result.thin_size}});
   report.add("points", result.mesh.n_points());
@@ -361,7 +361,7 @@ void run(const core::cli::Args& args, core::cli::Report& report) {
   report.add("surface_triangles", result.boundary.n_triangles());
   report.add("min_dihedral_target", params.min_dihedral);
   report.add("min_dihedral_achieved", best.min_dihedral);
-  report.add("max_dihedral_target", params.max_dihedral);
+  report.add("max_dihedral_target", result.criteria.max_dihedral);
   report.add("max_dihedral_achieved", best.max_dihedral);
   report.add("tries", result.tries.size());
   report.add("seed", best.seed);

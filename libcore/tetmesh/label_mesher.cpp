@@ -235,8 +235,9 @@ void check_params(const LabelMeshParams& p) {
               "cell radius-edge ratio must be at least 1, got " + number(p.cell_radius_edge));
   check_range(p.min_dihedral >= 0 && p.min_dihedral <= 60,
               "minimum dihedral angle must be in [0, 60] degrees, got " + number(p.min_dihedral));
-  check_range(p.max_dihedral >= 90 && p.max_dihedral <= 180,
-              "maximum dihedral angle must be in [90, 180] degrees, got " + number(p.max_dihedral));
+  check_range(
+      p.max_dihedral == 0 || (p.max_dihedral >= 90 && p.max_dihedral <= 180),
+      "maximum dihedral angle must be in [90, 180] degrees (0 = 180 - the minimum), got " + number(p.max_dihedral));
   check_range(p.tries >= 1, "tries must be at least 1, got " + std::to_string(p.tries));
   check_range(p.lloyd_iterations >= 0, "Lloyd iterations must not be negative");
   check_range(p.shape_passes >= 0, "shape passes must not be negative");
@@ -547,6 +548,7 @@ void improve_try(CgalMesh& m, MeshTry& mesh_try, const LabelBlock& b, const Labe
   // protects no features): every vertex on one patch may slide on it. Creases left fixed kept
   // slivers on 1-2 voxel specks of the whole frog.
   removal.crease_angle = 180;
+  removal.threads = params.threads;
   order_spatially(m, b);
   std::vector<BoundaryTriangle> boundary;
   mesh_try.sliver_removal = remove_slivers(m.points, m.tets, m.tet_subdomain, removal, &boundary);
@@ -754,8 +756,10 @@ std::string labels_present_text(const Volume& volume) {
 
 void check_label_mesh_params(const LabelMeshParams& params) { check_params(params); }
 
-LabelMeshResult mesh_labels(const Volume& volume, const LabelMeshParams& params, const std::string& name) {
-  check_params(params);
+LabelMeshResult mesh_labels(const Volume& volume, const LabelMeshParams& given, const std::string& name) {
+  check_params(given);
+  LabelMeshParams params = given;
+  if (params.max_dihedral == 0) params.max_dihedral = 180 - params.min_dihedral;
   LabelMeshResult result;
   const auto prepare_start = std::chrono::steady_clock::now();
   const std::vector<std::int32_t> labels = labels_to_mesh(volume, params, name, result.is_mask);
@@ -781,6 +785,8 @@ LabelMeshResult mesh_labels(const Volume& volume, const LabelMeshParams& params,
   double scale = 1;
   for (int round = 0;; ++round) {
     result.criteria = resolve_criteria(params, voxel, scale);
+    result.criteria.min_dihedral = params.min_dihedral;
+    result.criteria.max_dihedral = params.max_dihedral;
     const detail::CgalCriteria criteria = cgal_criteria(result.criteria, s, result.thin_size, result.surface_error);
     for (std::size_t n = seeds.component_seeds; n < seeds.points.size(); ++n)
       seeds.points[n].min_spacing = 0.7 * criteria.fine_facet_size;

@@ -31,20 +31,23 @@ struct LabelMeshParams {
   //! so a scan gets a mesh at its own resolution (facet size = size, facet distance = 0.2 size, cell
   //! size = 1.5 size voxels; the frog's 1 mm voxels at size 2 give 2, 0.4 and 3 mm).
   double size = 2;
-  double facet_angle = 30;         //!< lower bound on surface triangle angles, degrees, in (0, 30]
-  double facet_size = 0;           //!< upper bound on surface Delaunay ball radii, mm; 0 = from size
-  double facet_distance = 0;       //!< upper bound on surface triangle to surface distance, mm; 0 = from size
+  double facet_angle = 30;    //!< lower bound on surface triangle angles, degrees, in (0, 30]
+  double facet_size = 0;      //!< upper bound on surface Delaunay ball radii, mm; 0 = from size
+  double facet_distance = 0;  //!< upper bound on surface triangle to surface distance, mm; 0 = from size
   //! Upper bound on circumradius / shortest edge, >= 1. 1.3 rather than the thesis' 1.414: with the shape
   //! smoothing the mean radius ratio on the frog's tissues rises from 0.77-0.79 to 0.80, for 13% more tets.
   double cell_radius_edge = 1.3;
-  double cell_size = 0;            //!< upper bound on tet circumradii, mm; 0 = from size
+  double cell_size = 0;                            //!< upper bound on tet circumradii, mm; 0 = from size
   std::map<std::int32_t, double> label_cell_size;  //!< per-label cell_size, mm
   //! At most this many tets (0 = no bound): every size is coarsened by one factor until it fits.
   std::size_t max_tets = 0;
-  double min_dihedral = 30;   //!< wanted minimum dihedral angle, degrees, in [0, 60]: the sliver removal aims at it
-  double max_dihedral = 150;  //!< wanted maximum dihedral angle, degrees, in [90, 180] (180 = none)
-  int shape_passes = 6;       //!< passes of shape smoothing and flips before the sliver removal (sliver_removal.h)
-  int tries = 3;              //!< runs with seeds seed, seed+1, ... until both angles are met; the best is kept
+  double min_dihedral = 30;  //!< wanted minimum dihedral angle, degrees, in [0, 60]: the sliver removal aims at it
+  //! Wanted maximum dihedral angle, degrees, in [90, 180] (180 = none); 0 = 180 - min_dihedral, the
+  //! same margin at both ends (150 at the default 30). A fixed 150 with a minimum of 15 kept the whole
+  //! frog's 2.7M tets below it nowhere but at a few junctions of labels, and every try was made again.
+  double max_dihedral = 0;
+  int shape_passes = 6;  //!< passes of shape smoothing and flips before the sliver removal (sliver_removal.h)
+  int tries = 3;         //!< runs with seeds seed, seed+1, ... until both angles are met; the best is kept
   unsigned seed = 0;
   int lloyd_iterations = 0;  //!< 0 = no Lloyd smoothing
   //! Sliver bounds of CGAL's perturbation passes, degrees, in order (0 = "as far as it goes"); bounds
@@ -55,21 +58,23 @@ struct LabelMeshParams {
   //! CGAL's exudation before our sliver removal. Off by default: it adds nothing that the sliver
   //! removal does not reach, and on the frog's lung (label 11) without Lloyd it ran for over 20 min.
   bool exude = false;
-  double phase_time_limit = 0;  //!< seconds per optimisation phase of one try, 0 = none
+  double phase_time_limit = 0;    //!< seconds per optimisation phase of one try, 0 = none
   std::size_t min_component = 0;  //!< components of fewer voxels are dropped on purpose (reported)
   bool thin_sizing = true;        //!< finer sizes where parts are 1-2 voxels thick
   double thin_size = 0;           //!< facet and cell size there, mm; 0 = the smallest voxel spacing
   double surface_error = 0;       //!< error of surface points, mm; 0 = 1/100 of the smallest spacing
-  int threads = 1;                //!< distance transforms only; the mesher is sequential
+  //! Distance transforms and the shape smoothing (same result for any count); CGAL's refinement and
+  //! the sliver removal are sequential.
+  int threads = 1;
 };
 
 //! A 6-connected component of one label's voxels.
 struct LabelComponent {
   std::int32_t label = 0;
   std::size_t voxels = 0;
-  Vec3 position;          //!< centroid of its voxel centres, world mm
-  bool is_dropped = false;  //!< below min_component
-  bool is_meshed = false;   //!< tets of the label cover the centre of at least one of its voxels
+  Vec3 position;                   //!< centroid of its voxel centres, world mm
+  bool is_dropped = false;         //!< below min_component
+  bool is_meshed = false;          //!< tets of the label cover the centre of at least one of its voxels
   std::size_t voxels_covered = 0;  //!< its voxels whose centre lies in a tet of the label
   //! Meshed, but fewer than 95% of its voxels covered: a thin part or crevice was cut off.
   bool is_partly_lost = false;
@@ -80,7 +85,7 @@ struct LabelSummary {
   std::size_t voxels = 0;
   std::size_t components = 0, components_meshed = 0, components_dropped = 0;
   std::size_t components_partly_lost = 0;
-  std::size_t thin_voxels = 0;  //!< voxels of parts 1-2 voxels thick
+  std::size_t thin_voxels = 0;     //!< voxels of parts 1-2 voxels thick
   std::size_t voxels_covered = 0;  //!< voxels whose centre lies in a tet of the label
   std::size_t tets = 0;
   double volume = 0;        //!< of its tets, mm^3
@@ -107,6 +112,7 @@ struct MeshCriteria {
   double size = 0;  //!< element size in voxels, after any coarsening
   double facet_angle = 0, facet_size = 0, facet_distance = 0, cell_radius_edge = 0, cell_size = 0;
   std::map<std::int32_t, double> label_cell_size;
+  double min_dihedral = 0, max_dihedral = 0;  //!< the range the sliver removal aimed at
 };
 
 struct LabelMeshResult {

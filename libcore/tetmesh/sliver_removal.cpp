@@ -12,6 +12,7 @@
 #include <limits>
 
 #include "libcore/geometry/triangle_angle.h"
+#include "libcore/util/parallel_for.h"
 #include "libcore/util/seconds_since.h"
 
 namespace core {
@@ -724,64 +725,102 @@ class Improver {
 
   // --- shape smoothing (every vertex, for the mean quality) ---
 
-  // One pass over the vertices that may move, in index order: each goes to its optimal Delaunay
-  // position (the volume-weighted mean of its tets' circumcentres, Chen and Holst's ODT smoothing;
-  // along the patch for a sliding vertex), or halfway there, if that raises its tets' mean radius
-  // ratio and keeps their smallest quality at least min(before, target). Returns the moves.
-  std::size_t smooth_shapes(SliverRemovalStats& stats) {
-    std::size_t moves = 0;
-    for (std::size_t v = 0; v < points_.size(); ++v) {
-      const Kind kind = kind_[v];
-      const auto& star = vertex_tets_[v];
-      if (kind == Kind::fixed || star.empty()) continue;
-      const int vi = static_cast<int>(v);
-      const Vec3 x = points_[v];
-      Vec3 sum;
-      double weight = 0, old_alpha = 0, old_min = kInfinity;
-      for (const int t : star) {
-        const auto& q = tets_[static_cast<std::size_t>(t)];
-        const double w = volume(q);
-        Vec3 centre;
-        if (!(w > 0) || !circumcentre(q, centre)) {
-          weight = 0;
-          break;
-        }
-        sum = sum + w * centre;
-        weight += w;
-        old_alpha += radius_ratio(q, vi, x);
-        old_min = std::min(old_min, quality_[static_cast<std::size_t>(t)]);
-      }
-      if (!(weight > 0)) continue;
-      // The optimal Delaunay position first, then the centroid of the neighbours (Laplacian).
-      Vec3 centroid;
-      std::size_t neighbours = 0;
-      for (const int t : star)
-        for (const int w : tets_[static_cast<std::size_t>(t)])
-          if (w != vi) centroid = centroid + point(w), ++neighbours;
-      centroid = (1 / static_cast<double>(neighbours)) * centroid;
-      const Vec3 odt = (1 / weight) * sum;
-      const double floor = std::min(old_min, options_.target);
-      for (const auto& [goal, step] :
-           {std::pair<Vec3, double>{odt, 1.0}, {odt, 0.5}, {centroid, 1.0}, {centroid, 0.5}}) {
-        Vec3 y = x + step * (goal - x);
-        if (kind == Kind::sliding) {
-          const Vec3 normal = vertex_normal(vi, x);
-          y = y - dot(y - x, normal) * normal;
-          double reach = kInfinity;
-          for (const int t : star)
-            for (const int w : tets_[static_cast<std::size_t>(t)])
-              if (w != vi) reach = std::min(reach, norm(point(w) - x));
-          if (!project(vi, y, normal, 0.5 * reach, y)) continue;
-        }
-        if (star_quality(vi, y, floor - kMinGain) < floor) continue;
-        double new_alpha = 0;
-        for (const int t : star) new_alpha += radius_ratio(tets_[static_cast<std::size_t>(t)], vi, y);
-        if (!(new_alpha > old_alpha + 1e-9 * static_cast<double>(star.size()))) continue;
-        points_[v] = y;
-        for (const int t : star) quality_[static_cast<std::size_t>(t)] = quality(tets_[static_cast<std::size_t>(t)]);
-        ++moves;
+  // Moves v as smooth_shapes says; writes only v's position and its tets' qualities, and reads
+  // only its neighbours' positions, so vertices that share no tet may move at the same time.
+  bool move_to_shape(std::size_t v) {
+    const Kind kind = kind_[v];
+    const auto& star = vertex_tets_[v];
+    if (kind == Kind::fixed || star.empty()) return false;
+    const int vi = static_cast<int>(v);
+    const Vec3 x = points_[v];
+    Vec3 sum;
+    double weight = 0, old_alpha = 0, old_min = kInfinity;
+    for (const int t : star) {
+      const auto& q = tets_[static_cast<std::size_t>(t)];
+      const double w = volume(q);
+      Vec3 centre;
+      if (!(w > 0) || !circumcentre(q, centre)) {
+        weight = 0;
         break;
       }
+      sum = sum + w * centre;
+      weight += w;
+      old_alpha += radius_ratio(q, vi, x);
+      old_min = std::min(old_min, quality_[static_cast<std::size_t>(t)]);
+    }
+    if (!(weight > 0)) return false;
+    // The optimal Delaunay position first, then the centroid of the neighbours (Laplacian).
+    Vec3 centroid;
+    std::size_t neighbours = 0;
+    for (const int t : star)
+      for (const int w : tets_[static_cast<std::size_t>(t)])
+        if (w != vi) centroid = centroid + point(w), ++neighbours;
+    centroid = (1 / static_cast<double>(neighbours)) * centroid;
+    const Vec3 odt = (1 / weight) * sum;
+    const double floor = std::min(old_min, options_.target);
+    for (const auto& [goal, step] : {std::pair<Vec3, double>{odt, 1.0}, {odt, 0.5}, {centroid, 1.0}, {centroid, 0.5}}) {
+      Vec3 y = x + step * (goal - x);
+      if (kind == Kind::sliding) {
+        const Vec3 normal = vertex_normal(vi, x);
+        y = y - dot(y - x, normal) * normal;
+        double reach = kInfinity;
+        for (const int t : star)
+          for (const int w : tets_[static_cast<std::size_t>(t)])
+            if (w != vi) reach = std::min(reach, norm(point(w) - x));
+        if (!project(vi, y, normal, 0.5 * reach, y)) continue;
+      }
+      if (star_quality(vi, y, floor - kMinGain) < floor) continue;
+      double new_alpha = 0;
+      for (const int t : star) new_alpha += radius_ratio(tets_[static_cast<std::size_t>(t)], vi, y);
+      if (!(new_alpha > old_alpha + 1e-9 * static_cast<double>(star.size()))) continue;
+      points_[v] = y;
+      for (const int t : star) quality_[static_cast<std::size_t>(t)] = quality(tets_[static_cast<std::size_t>(t)]);
+      return true;
+    }
+    return false;
+  }
+
+  // Vertices that may move, in classes of which no two share a tet (greedy colouring in index
+  // order): the vertices of one class move independently, in parallel, and the result is the same
+  // for any thread count.
+  std::vector<std::vector<int>> independent_classes() const {
+    std::vector<int> colour(points_.size(), -1);
+    std::vector<std::vector<int>> classes;
+    std::vector<int> taken;  // colours of v's neighbours
+    for (std::size_t v = 0; v < points_.size(); ++v) {
+      if (kind_[v] == Kind::fixed || vertex_tets_[v].empty()) continue;
+      taken.clear();
+      for (const int t : vertex_tets_[v])
+        for (const int w : tets_[static_cast<std::size_t>(t)])
+          if (colour[static_cast<std::size_t>(w)] >= 0) taken.push_back(colour[static_cast<std::size_t>(w)]);
+      std::sort(taken.begin(), taken.end());
+      int c = 0;
+      for (const int u : taken)
+        if (u == c)
+          ++c;
+        else if (u > c)
+          break;
+      colour[v] = c;
+      if (static_cast<std::size_t>(c) == classes.size()) classes.emplace_back();
+      classes[static_cast<std::size_t>(c)].push_back(static_cast<int>(v));
+    }
+    return classes;
+  }
+
+  // One pass over the vertices that may move, class by class (independent_classes): each goes to
+  // its optimal Delaunay position (the volume-weighted mean of its tets' circumcentres, Chen and
+  // Holst's ODT smoothing; along the patch for a sliding vertex), or halfway there, if that raises
+  // its tets' mean radius ratio and keeps their smallest quality at least min(before, target).
+  // Returns the moves.
+  std::size_t smooth_shapes(SliverRemovalStats& stats) {
+    std::size_t moves = 0;
+    for (const std::vector<int>& members : independent_classes()) {
+      std::vector<std::uint8_t> moved(members.size(), 0);
+      parallel_for(members.size(), options_.threads, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t k = begin; k < end; ++k)
+          moved[k] = move_to_shape(static_cast<std::size_t>(members[k])) ? 1 : 0;
+      });
+      for (const std::uint8_t m : moved) moves += m;
     }
     // Then the interior flips (edge removals, 2-3 flips) of the tets still below kShapeFlipBelow,
     // worst first: smoothing alone cannot leave the connectivity CGAL made. After the first pass

@@ -22,7 +22,8 @@
 //! on one patch moves along it when `subdomain_at` is given, and is put back onto the patch (where
 //! `subdomain_at` changes from one side's subdomain to the other's) after every move. Every change is
 //! accepted only if it raises the smallest angle of the tets it replaces and every tet stays
-//! positive, so the mesh's smallest angle never goes down. Sequential and deterministic.
+//! positive, so the mesh's smallest angle never goes down. Deterministic: the shape smoothing may use
+//! threads (SliverRemovalOptions::threads), with the same result for any count.
 
 #include <array>
 #include <cstddef>
@@ -60,6 +61,9 @@ struct SliverRemovalOptions {
   //! Boundary edge flips (below) are allowed when > 0: the new boundary triangles' centroids must lie
   //! within this distance (mm) of the patch along their normal, and their angles obey min_facet_angle.
   double max_surface_distance = 0;
+  //! Threads of the shape smoothing (its vertices move class by class, those of a class at once); the
+  //! result is the same for any count. `subdomain_at` must then be safe to call from several threads.
+  int threads = 1;
 };
 
 //! A boundary or interface triangle; its normal (right hand) leaves `inner`, the larger subdomain of

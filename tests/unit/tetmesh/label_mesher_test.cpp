@@ -101,6 +101,19 @@ TEST(MeshLabels, SameSeedSameMeshOtherSeedOtherMesh) {
   EXPECT_EQ(a.labels[0].components_meshed, 1u);
 }
 
+// The maximum angle follows the minimum unless given: the same margin at both ends.
+TEST(MeshLabels, MaximumDihedralDefaultsTo180MinusTheMinimum) {
+  const core::Volume v = ball(test::geometry_of({11, 11, 10}), 3.5, 7);
+  core::LabelMeshParams p = fast_params();
+  ASSERT_EQ(p.max_dihedral, 0);
+  const core::LabelMeshResult derived = core::mesh_labels(v, p, "ball");
+  EXPECT_EQ(derived.criteria.min_dihedral, 12);
+  EXPECT_EQ(derived.criteria.max_dihedral, 168);
+  EXPECT_LE(derived.tries.at(0).max_dihedral, 168);
+  p.max_dihedral = 170;
+  EXPECT_EQ(core::mesh_labels(v, p, "ball").criteria.max_dihedral, 170);
+}
+
 TEST(MeshLabels, MirroredGridKeepsTetsPositiveAndTheSameShape) {
   core::GridGeometry g = test::geometry_of({11, 11, 10}, {1, 1, 1.5}, {10, -4, 30});
   const core::Volume right = ball(g, 3.5, 2);

@@ -120,7 +120,7 @@ std::map<int, core::fem::Material> read_materials_csv(const std::string& path) {
     try {
       core::fem::check_material(m, "label " + std::to_string(label));
     } catch (const core::UsageError& e) {
-      throw core::UsageError(e.what(), where);
+      throw core::ParseError(e.what(), where);  // a value of the input table: bad input, not usage
     }
     if (!materials.emplace(label, m).second)
       throw core::ParseError("label " + std::to_string(label) + " has two materials", where);

@@ -54,3 +54,18 @@ if(TARGET decimate_test)
   find_package(CGAL CONFIG REQUIRED)
   target_link_libraries(decimate_test PRIVATE CGAL::CGAL)
 endif()
+
+# tests/badinput/cases.sh: the bad-input catalogue, one test per case_NAME function, and a test that
+# the table of tests/README.md is the one the cases give (scripts/bad_input_table).
+file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/badinput/cases.sh MEDMESH_BAD_INPUT_LINES REGEX "^case_[a-z0-9_]+\\(\\)")
+set(MEDMESH_BAD_INPUT_ENV "MEDMESH_BIN=${CMAKE_BINARY_DIR}/bin;MEDMESH_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+foreach(line ${MEDMESH_BAD_INPUT_LINES})
+  string(REGEX REPLACE "^case_([a-z0-9_]+)\\(\\).*" "\\1" case "${line}")
+  add_test(NAME badinput.${case} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/badinput/run.sh ${case})
+  set_tests_properties(badinput.${case} PROPERTIES LABELS badinput SKIP_RETURN_CODE 77
+                       ENVIRONMENT "${MEDMESH_BAD_INPUT_ENV}")
+endforeach()
+add_test(NAME badinput.table_is_current
+         COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/bad_input_table --check ${CMAKE_BINARY_DIR}/bin)
+set_tests_properties(badinput.table_is_current PROPERTIES LABELS badinput SKIP_RETURN_CODE 77)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/badinput/cases.sh)

@@ -85,6 +85,7 @@ core::IsoSurfaceParams iso_params(const core::cli::Args& args, const core::Volum
   if (has_iso) return params;
   if (volume.kind() == core::VolumeKind::labels) {
     const auto counts = volume.label_counts();
+    if (counts.empty()) throw core::InputError("labels volume holds no label (every voxel is 0)", {input});
     if (counts.size() != 1)
       throw core::UsageError("a labels volume needs --label (labels present: " + labels_text(volume) + ")", {input});
     params.label = counts.begin()->first;

@@ -3,7 +3,8 @@
 //!
 //! Data goes to a temporary file in the target's folder (same file system, so the final rename is
 //! atomic) and is renamed over the target only on commit(). A failure before commit, an exception or
-//! a crash leaves the previous file of that name untouched and removes the temporary one.
+//! a crash leaves the previous file of that name untouched and removes the temporary one; so does
+//! SIGINT, SIGTERM or SIGHUP (a handler removes the temporary files, then the signal ends the process).
 //! The path "-" means stdout; binary data is refused when stdout is a terminal.
 
 #include <fstream>
@@ -38,6 +39,7 @@ class AtomicOutput {
   std::string temp_path_;
   std::ofstream file_;
   bool is_committed_ = false;
+  int slot_ = -1;  //!< where the signal handler finds temp_path_
 };
 
 //! Several outputs of one run (e.g. OUT.node, OUT.ele, OUT.vtk) committed together at the end, so a

@@ -28,7 +28,7 @@ expect_failure 2 '^tet2fem: error: .*missing' tet2fem missing -o a.inp
 printf 'label,name,E,nu,density\n1,liver,10,0.3,1e-9\n2,bone,abc,0.3,\n' >bad.csv
 expect_failure 2 "^tet2fem: error: bad young's modulus 'abc' \(bad\.csv, line 3\)" tet2fem m -o a.inp --materials bad.csv
 printf '1,liver,10,0.3\n2,bone,1000,0.7\n' >nu.csv
-expect_failure 1 "^tet2fem: error: poisson's ratio of label 2 .*\(nu\.csv, line 2\)" tet2fem m -o a.inp --materials nu.csv
+expect_failure 2 "^tet2fem: error: poisson's ratio of label 2 .*\(nu\.csv, line 2\)" tet2fem m -o a.inp --materials nu.csv
 printf '1,liver\n1,spleen\n' >names.csv
 expect_failure 2 '^tet2fem: error: label 1 named twice \(names\.csv, line 2\)' tet2fem m -o a.inp --names names.csv
 printf '1,liver,extra\n' >names3.csv

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <csignal>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
@@ -14,6 +15,16 @@
 
 namespace core {
 namespace {
+
+// The parent's interrupt handlers (atomic_output's temporary-file cleanup) belong to the parent: a
+// child that kept them would print the interrupt line a second time for the same outputs.
+void restore_default_interrupts() {
+  for (int signal_number : {SIGINT, SIGTERM, SIGHUP}) {
+    struct sigaction current {};
+    sigaction(signal_number, nullptr, &current);
+    if (current.sa_handler != SIG_IGN) std::signal(signal_number, SIG_DFL);
+  }
+}
 
 bool write_all(int fd, const char* data, std::size_t size) {
   while (size > 0) {
@@ -58,6 +69,7 @@ ChildOutcome run_in_child(const std::function<std::string()>& work) {
     throw ProcessingError("cannot start a child process: " + why);
   }
   if (pid == 0) {
+    restore_default_interrupts();
     ::close(fds[0]);
     child_main(fds[1], work);
   }

@@ -52,3 +52,33 @@ TEST(RunInChild, TheChildSeesTheParentsMemoryButCannotChangeIt) {
   EXPECT_EQ(outcome.bytes, "8");
   EXPECT_EQ(value, 7);
 }
+
+namespace {
+extern "C" void note_and_go_on(int) {}
+}  // namespace
+
+TEST(RunInChild, TheParentsInterruptHandlersStayWithTheParent) {
+  struct sigaction handler {
+  }, previous_term{}, previous_hup{};
+  handler.sa_handler = note_and_go_on;
+  sigemptyset(&handler.sa_mask);
+  sigaction(SIGTERM, &handler, &previous_term);
+  struct sigaction ignore = handler;
+  ignore.sa_handler = SIG_IGN;
+  sigaction(SIGHUP, &ignore, &previous_hup);
+  // A handled signal ends the child as if it had no handler; an ignored one stays ignored.
+  const core::ChildOutcome terminated = core::run_in_child([]() -> std::string {
+    std::raise(SIGTERM);
+    return "survived";
+  });
+  const core::ChildOutcome hung_up = core::run_in_child([]() -> std::string {
+    std::raise(SIGHUP);
+    return "survived";
+  });
+  sigaction(SIGTERM, &previous_term, nullptr);
+  sigaction(SIGHUP, &previous_hup, nullptr);
+  EXPECT_FALSE(terminated.is_finished);
+  EXPECT_EQ(terminated.signal, SIGTERM);
+  EXPECT_TRUE(hung_up.is_finished);
+  EXPECT_EQ(hung_up.bytes, "survived");
+}

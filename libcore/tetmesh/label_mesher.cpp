@@ -14,6 +14,7 @@
 #include "libcore/tetmesh/label_mesh_cgal.h"
 #include "libcore/tetmesh/sliver_removal.h"
 #include "libcore/tetmesh/tet_quality.h"
+#include "libcore/util/morton.h"
 #include "libcore/util/seconds_since.h"
 #include "libcore/volume/dense_block.h"
 #include "libcore/volume/distance_transform.h"
@@ -467,20 +468,6 @@ detail::CgalQualityPlan quality_plan(const LabelMeshParams& params) {
 }
 
 // --- stage: one try = CGAL's refinement, then our sliver removal ---
-
-// Interleaves the low 21 bits of x, y and z (a Morton code).
-std::uint64_t morton_code(std::uint32_t x, std::uint32_t y, std::uint32_t z) {
-  auto spread = [](std::uint64_t v) {
-    v &= 0x1fffff;
-    v = (v | v << 32) & 0x1f00000000ffffULL;
-    v = (v | v << 16) & 0x1f0000ff0000ffULL;
-    v = (v | v << 8) & 0x100f00f00f00f00fULL;
-    v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
-    v = (v | v << 2) & 0x1249249249249249ULL;
-    return v;
-  };
-  return spread(x) | spread(y) << 1 | spread(z) << 2;
-}
 
 // Renumbers the points along a Morton curve of the block and the tets by their first point, so
 // that neighbours in the mesh are neighbours in memory. CGAL numbers them in insertion order,

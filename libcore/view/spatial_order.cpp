@@ -3,20 +3,11 @@
 #include <algorithm>
 #include <numeric>
 
+#include "libcore/util/morton.h"
+
 namespace core {
 
 namespace {
-
-// The 21 low bits of v spread to every third bit.
-std::uint64_t spread_bits(std::uint64_t v) {
-  v &= 0x1fffff;
-  v = (v | v << 32) & 0x1f00000000ffffULL;
-  v = (v | v << 16) & 0x1f0000ff0000ffULL;
-  v = (v | v << 8) & 0x100f00f00f00f00fULL;
-  v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
-  v = (v | v << 2) & 0x1249249249249249ULL;
-  return v;
-}
 
 std::vector<std::uint64_t> centroid_codes(const TetMesh& mesh) {
   Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
@@ -33,7 +24,7 @@ std::vector<std::uint64_t> centroid_codes(const TetMesh& mesh) {
     auto cell = [&](double v, double origin) {
       return static_cast<std::uint64_t>(std::max(0.0, (v - origin) * cells));
     };
-    codes[t] = spread_bits(cell(c.x, lo.x)) | spread_bits(cell(c.y, lo.y)) << 1 | spread_bits(cell(c.z, lo.z)) << 2;
+    codes[t] = morton_code(cell(c.x, lo.x), cell(c.y, lo.y), cell(c.z, lo.z));
   }
   return codes;
 }

@@ -10,6 +10,21 @@ endfunction()
 
 add_tool(tetquality)
 add_tool(tet2fem)
+# tet2fem links no image reader; with --image it runs tet2fem-image in its place, which is tet2fem
+# plus the image step (tet2fem_deck.h), kept out of PATH in libexec/medmesh.
+set(MEDMESH_HELPER_DIR ${CMAKE_INSTALL_LIBEXECDIR}/medmesh)
+file(RELATIVE_PATH MEDMESH_HELPER_FROM_BIN /prefix/${CMAKE_INSTALL_BINDIR} /prefix/${MEDMESH_HELPER_DIR})
+add_library(tet2fem_deck OBJECT tet2fem_deck.cpp)
+target_link_libraries(tet2fem_deck PRIVATE medmesh::core medmesh::formats)
+medmesh_warnings(tet2fem_deck)
+target_sources(tet2fem PRIVATE $<TARGET_OBJECTS:tet2fem_deck>)
+target_compile_definitions(tet2fem PRIVATE MEDMESH_TET2FEM_IMAGE_DIR="${MEDMESH_HELPER_FROM_BIN}")
+add_executable(tet2fem-image tet2fem_image.cpp $<TARGET_OBJECTS:tet2fem_deck>)
+target_link_libraries(tet2fem-image PRIVATE medmesh::core medmesh::formats)
+medmesh_warnings(tet2fem-image)
+set_target_properties(tet2fem-image PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/${MEDMESH_HELPER_DIR})
+add_dependencies(tet2fem tet2fem-image)  # a built tet2fem can always run its --image
+install(TARGETS tet2fem-image RUNTIME DESTINATION ${MEDMESH_HELPER_DIR})
 add_tool(meshconvert)
 add_tool(dcm2vol)
 add_tool(volinfo)

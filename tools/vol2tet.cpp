@@ -26,7 +26,9 @@
 
 namespace {
 
-const core::LabelMeshParams kDefaults;  // the library's defaults are the tool's; it checks every range
+// The library's defaults are the tool's, and it checks every range of its parameters
+// (core::check_label_mesh_params); the spec checks only what a parameter's type cannot hold.
+const core::LabelMeshParams kDefaults;
 
 core::cli::Spec spec() {
   return core::cli::Spec("vol2tet",
@@ -43,7 +45,8 @@ core::cli::Spec spec() {
               "follow it: facet size = size, facet distance = 0.2 size, cell size = 1.5 size voxels")
       .option("max-tets", 0,
               "at most this many tets: every size is coarsened by one factor until the mesh fits, the "
-              "size used is reported (0 = no bound)")
+              "size used is reported (0 = no bound)",
+              core::cli::at_least(0))
       .option("facet-angle", kDefaults.facet_angle, "lower bound on surface triangle angles, degrees, in (0, 30]")
       .option("facet-size", 0.0, "upper bound on surface Delaunay ball radii, mm (0 = from --size)")
       .option("facet-distance", 0.0,
@@ -80,7 +83,8 @@ core::cli::Spec spec() {
       .option("time-limit", 0.0,
               "seconds per optimisation phase of a try (0 = none); a limit makes the result depend "
               "on the machine's speed")
-      .option("min-component", 0, "drop connected components (6-connected) of fewer voxels, reported as dropped")
+      .option("min-component", 0, "drop connected components (6-connected) of fewer voxels, reported as dropped",
+              core::cli::at_least(0))
       .option("thin-size", 0.0, "facet and cell size on parts 1-2 voxels thick, mm (0 = the smallest voxel spacing)")
       .flag("no-thin", "no finer sizes on thin parts")
       .option("surface-error", 0.0, "error of surface points, mm (0 = 1/100 of the smallest voxel spacing)")
@@ -124,9 +128,7 @@ std::vector<std::string> split_commas(const std::string& text) {
 core::LabelMeshParams mesh_params(const core::cli::Args& args, const core::Volume& volume, const std::string& where) {
   core::LabelMeshParams p;
   p.size = args.get<double>("size");
-  const int max_tets = args.get<int>("max-tets");
-  if (max_tets < 0) throw core::UsageError("--max-tets must not be negative");
-  p.max_tets = static_cast<std::size_t>(max_tets);
+  p.max_tets = static_cast<std::size_t>(args.get<int>("max-tets"));
   p.facet_angle = args.get<double>("facet-angle");
   p.facet_size = args.get<double>("facet-size");
   p.facet_distance = args.get<double>("facet-distance");
@@ -156,9 +158,7 @@ core::LabelMeshParams mesh_params(const core::cli::Args& args, const core::Volum
   p.sliver_removal = !args.flag("no-sliver-removal");
   p.exude = args.flag("exude");
   p.phase_time_limit = args.get<double>("time-limit");
-  const int min_component = args.get<int>("min-component");
-  if (min_component < 0) throw core::UsageError("--min-component must not be negative");
-  p.min_component = static_cast<std::size_t>(min_component);
+  p.min_component = static_cast<std::size_t>(args.get<int>("min-component"));
   p.thin_sizing = !args.flag("no-thin");
   p.thin_size = args.get<double>("thin-size");
   p.surface_error = args.get<double>("surface-error");

@@ -137,9 +137,14 @@ struct LabelMeshResult {
   bool is_mask = false;
 };
 
-//! \brief Checks every parameter against its range (mesh_labels calls it first).
+//! \brief Checks every parameter against its range: the one place where they are checked (mesh_labels
+//!   calls it first).
 //! \throw UsageError naming the parameter, its range and the value given
 void check_label_mesh_params(const LabelMeshParams& params);
+
+//! \brief The parameters as used: checked, and max_dihedral 0 replaced by 180 - min_dihedral.
+//! \throw UsageError as check_label_mesh_params
+LabelMeshParams resolved_label_mesh_params(const LabelMeshParams& params);
 
 //! \brief Meshes the selected labels of `volume` as one conforming mesh.
 //! \param name the input's name for error messages

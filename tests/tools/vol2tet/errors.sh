@@ -31,7 +31,7 @@ expect_failure 1 '^vol2tet: error: facet angle must be in \(0, 30\] degrees, got
 expect_failure 1 '^vol2tet: error: minimum dihedral angle must be in \[0, 60\] degrees, got 61$' vol2tet labels.vdb --label 3 --min-dihedral 61 -o out
 expect_failure 1 '^vol2tet: error: maximum dihedral angle must be in \[90, 180\] degrees \(0 = 180 - the minimum\), got 80$' vol2tet labels.vdb --label 3 --max-dihedral 80 -o out
 expect_failure 1 '^vol2tet: error: tries must be at least 1, got 0$' vol2tet labels.vdb --label 3 --tries 0 -o out
-expect_failure 1 '^vol2tet: error: --max-tets must not be negative$' vol2tet labels.vdb --label 3 --max-tets -5 -o out
+expect_failure 1 '^vol2tet: error: --max-tets: must be at least 0, got -5$' vol2tet labels.vdb --label 3 --max-tets -5 -o out
 expect_failure 1 '^vol2tet: error: --perturb wants angles' vol2tet labels.vdb --label 3 --perturb 10,x -o out
 expect_failure 1 '^vol2tet: error: perturbation bounds must be in \[0, 70\) degrees, got 75$' vol2tet labels.vdb --label 3 --perturb 10,75 -o out
 expect_failure 1 '^vol2tet: error: .*stdout' vol2tet labels.vdb --label 3 -o -

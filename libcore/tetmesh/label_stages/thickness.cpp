@@ -1,0 +1,84 @@
+// Where parts of the labels are 1-2 voxels thick, and where sizes are finer around them.
+
+#include "libcore/tetmesh/label_stages/thickness.h"
+
+#include "libcore/volume/distance_transform.h"
+
+namespace core::label_stages {
+
+using detail::LabelBlock;
+
+namespace {
+
+constexpr std::size_t min_thin_part = 20;  // voxels
+
+// Voxels with a 6-neighbour of another subdomain (background included).
+std::vector<std::uint8_t> boundary_voxels(const LabelBlock& b) {
+  std::vector<std::uint8_t> is_boundary(b.subdomain.size(), 0);
+  const std::size_t sy = static_cast<std::size_t>(b.size[0]), sz = sy * static_cast<std::size_t>(b.size[1]);
+  for (std::size_t n = 0; n < b.subdomain.size(); ++n) {
+    const std::uint8_t v = b.subdomain[n];
+    if (v == 0) continue;
+    for (const std::size_t m : {n - 1, n + 1, n - sy, n + sy, n - sz, n + sz})
+      if (b.subdomain[m] != v) {
+        is_boundary[n] = 1;
+        break;
+      }
+  }
+  return is_boundary;
+}
+
+}  // namespace
+
+ThinParts find_thin_parts(LabelBlock& b, Components& c, std::size_t n_subdomains, const LabelMeshParams& params) {
+  const std::vector<std::uint8_t> is_boundary = boundary_voxels(b);
+  const std::vector<std::int32_t> to_boundary = squared_distances(is_boundary, b.size, params.threads);
+  for (std::size_t n = 0; n < b.subdomain.size(); ++n) {
+    if (b.subdomain[n] == 0) continue;
+    const auto k = static_cast<std::size_t>(c.id[n]);
+    if (to_boundary[n] > c.depth[k]) c.depth[k] = to_boundary[n], c.deepest[k] = n;
+  }
+  ThinParts thin;
+  thin.per_subdomain.assign(n_subdomains, 0);
+  if (!params.thin_sizing) return thin;
+  std::vector<std::uint8_t> is_interior(b.subdomain.size(), 0);
+  for (std::size_t n = 0; n < b.subdomain.size(); ++n) is_interior[n] = b.subdomain[n] != 0 && !is_boundary[n];
+  const std::vector<std::int32_t> to_interior = squared_distances(is_interior, b.size, params.threads);
+  std::vector<std::uint8_t>& is_thin = thin.is_thin;
+  is_thin.assign(b.subdomain.size(), 0);
+  for (std::size_t n = 0; n < b.subdomain.size(); ++n) is_thin[n] = b.subdomain[n] != 0 && to_interior[n] > 3;
+  // Scattered thin voxels are the staircase of a segmentation's surface, not sheets or vessels:
+  // only thin parts of at least min_thin_part voxels (6-connected) get the finer sizes, which
+  // would otherwise multiply the tets of every tissue.
+  std::vector<std::size_t> part, stack;
+  const std::size_t sy = static_cast<std::size_t>(b.size[0]), sz = sy * static_cast<std::size_t>(b.size[1]);
+  for (std::size_t start = 0; start < is_thin.size(); ++start) {
+    if (is_thin[start] != 1) continue;
+    part.clear();
+    stack.assign(1, start);
+    is_thin[start] = 2;
+    while (!stack.empty()) {
+      const std::size_t n = stack.back();
+      stack.pop_back();
+      part.push_back(n);
+      for (const std::size_t m : {n - 1, n + 1, n - sy, n + sy, n - sz, n + sz})
+        if (is_thin[m] == 1) is_thin[m] = 2, stack.push_back(m);
+    }
+    const bool is_part = part.size() >= min_thin_part;
+    for (const std::size_t n : part) {
+      is_thin[n] = is_part ? 3 : 0;
+      if (is_part) ++thin.voxels, ++thin.per_subdomain[b.subdomain[n]];
+    }
+  }
+  for (auto& v : is_thin) v = v == 3;
+  if (thin.voxels > 0) {
+    // Sizes are looked up at the nearest voxel of points on and near the surface: the fine region
+    // reaches two voxels around the thin parts, into their neighbours and the background.
+    const std::vector<std::int32_t> to_thin = squared_distances(is_thin, b.size, params.threads);
+    b.is_fine.assign(b.subdomain.size(), 0);
+    for (std::size_t n = 0; n < b.subdomain.size(); ++n) b.is_fine[n] = to_thin[n] <= 4;
+  }
+  return thin;
+}
+
+}  // namespace core::label_stages

@@ -108,7 +108,7 @@ void write_abaqus_deck(const core::TetMesh& mesh, const core::fem::FeModel* mode
     }
   write_materials(text, *model);
   text.flush();
-  detail::warn_rounded(text.rounded(), "the 20 characters CalculiX reads", path);
+  detail::warn_rounded(text.rounded(), "the 20 characters CalculiX reads", path, options.rounded_reals);
 }
 
 }  // namespace formats

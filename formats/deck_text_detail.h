@@ -125,8 +125,9 @@ void integer_lines(DeckText& text, std::size_t count, int per_line, long long of
 }
 
 //! Says that `count` values of the deck `path` did not fit `limit` ("Nastran's 16 columns") exactly
-//! and were rounded; nothing when there were none.
-inline void warn_rounded(std::size_t count, std::string_view limit, const std::string& path) {
+//! and were rounded (nothing when there were none), and counts them in `*counted` for the report.
+inline void warn_rounded(std::size_t count, std::string_view limit, const std::string& path, std::size_t* counted) {
+  if (counted) *counted += count;
   if (count > 0)
     core::log::warn(std::to_string(count) + " values need more than " + std::string(limit) +
                     " and were rounded to the digits that fit (" + path + ")");
@@ -201,11 +202,13 @@ inline int real_text_into(double value, int width, RealStyle style, char* out, b
       break;
     }
   }
+  // Fixed notation keeps more digits than scientific when the exponent is small: "259.257390707995"
+  // or, below 1, ".333333333333333" (its leading zeros after the point are not digits kept).
   const double magnitude = std::abs(value);
-  if (magnitude >= 1) {
-    const int integer_digits = static_cast<int>(std::floor(std::log10(magnitude))) + 1;
+  if (magnitude > 0 && std::isfinite(magnitude)) {
+    const int integer_digits = static_cast<int>(std::floor(std::log10(magnitude))) + 1;  // <= 0 below 1
     char fixed[kRealTextRoom];
-    for (int p = std::max(0, width - sign - 1 - integer_digits + 1); p >= 0; --p) {
+    for (int p = std::max(0, width - sign - 1 - std::max(integer_digits, 0) + 1); p >= 0; --p) {
       if (const int size = formatted_into(value, std::chars_format::fixed, p, style, fixed); fits(size)) {
         if (integer_digits + p > best_digits) best = size, std::memcpy(out, fixed, static_cast<std::size_t>(size));
         break;

@@ -207,7 +207,7 @@ void write_nastran_deck(const core::TetMesh& mesh, const core::fem::FeModel* mod
   }
   text << "ENDDATA\n";
   text.flush();
-  detail::warn_rounded(cards.rounded(), "Nastran's 16 columns", path);
+  detail::warn_rounded(cards.rounded(), "Nastran's 16 columns", path, options.rounded_reals);
 }
 
 }  // namespace formats

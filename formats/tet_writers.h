@@ -24,6 +24,9 @@ struct TetWriteOptions {
   int first_index = 1;                                              //!< TetGen files' index base (0 or 1)
   core::fem::UnitSystem units = core::fem::UnitSystem::millimetre;  //!< decks: coordinates scaled to it
   std::string msh_version = "4.1";                                  //!< Gmsh: "4.1" or "2.2"
+  //! Decks (.inp, .bdf): reals that did not fit their field exactly and were rounded (a warning says
+  //! so too) are added here, when given, for the caller's report.
+  std::size_t* rounded_reals = nullptr;
 };
 
 //! Writes `mesh` into `outputs` (the files it adds are committed by the

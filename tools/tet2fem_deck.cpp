@@ -230,6 +230,8 @@ void run(const core::cli::Args& args, core::cli::Report& report, ImageStepFactor
   options.units =
       args.get<std::string>("units") == "m" ? core::fem::UnitSystem::metre : core::fem::UnitSystem::millimetre;
   options.msh_version = args.get<std::string>("msh-version");
+  std::size_t rounded_reals = 0;
+  options.rounded_reals = &rounded_reals;
   core::io::OutputSet outputs;
   const auto written = formats::write_tet_mesh(model, output, outputs, options);
   outputs.commit_all();
@@ -250,6 +252,7 @@ void run(const core::cli::Args& args, core::cli::Report& report, ImageStepFactor
   report.add("materials", material_report(model));
   report.add("inverted_elements", model.inverted_elements);
   report.add("nonmanifold_faces", model.nonmanifold_faces);
+  report.add("rounded_reals", rounded_reals);
   report.add("timing", timing);
   report.add("peak_memory_bytes", core::peak_memory_bytes());
 }

@@ -38,12 +38,44 @@ TEST(NastranReal, HandPickedValues) {
   // 17 significant digits fit neither field: 16 columns keep the most digits that fit, and say so.
   EXPECT_EQ(nastran(259.25739070799523, 16, is_exact), "259.257390707995");
   EXPECT_FALSE(is_exact);
-  // Below 1 the rounded text is scientific.
-  EXPECT_EQ(nastran(1.0 / 3.0, 16, is_exact), "3.333333333333-1");
+  // Below 1 fixed notation keeps two digits more than the exponent form ("3.333333333333-1"), as
+  // long as the zeros after the point are fewer than the exponent's columns.
+  EXPECT_EQ(nastran(1.0 / 3.0, 16, is_exact), ".333333333333333");
   EXPECT_FALSE(is_exact);
-  EXPECT_EQ(nastran(1.0 / 3.0, 8, is_exact), "3.3333-1");
+  EXPECT_EQ(nastran(1.0 / 3.0, 8, is_exact), ".3333333");
+  EXPECT_EQ(nastran(-1.0 / 3.0, 8, is_exact), "-.333333");
+  EXPECT_EQ(nastran(0.25925739070799517, 16, is_exact), ".259257390707995");
+  EXPECT_EQ(nastran(0.025925739070799517, 16, is_exact), ".025925739070800");
+  EXPECT_EQ(nastran(0.0025925739070799517, 16, is_exact), "2.592573907080-3");  // a tie: the exponent form
+  EXPECT_EQ(nastran(0.99999999999999989, 16, is_exact), "1.00000000000000");
   EXPECT_EQ(nastran(-1.0 / 3.0 * 1e-20, 8, is_exact), "-3.33-21");
   EXPECT_FALSE(is_exact);
+  // Exact texts stay the shortest.
+  EXPECT_EQ(nastran(0.0001234, 8, is_exact), ".0001234");
+  EXPECT_TRUE(is_exact);
+}
+
+// Metre coordinates of a mesh (0.001 to 1 m, full doubles): 16 columns keep 15 significant digits
+// down to 0.1 m, 14 down to 0.01 m, 13 below (the exponent form's share), counted independently
+// of the writer's own search from the value's decade.
+TEST(NastranReal, BelowOneKeepsTheDigitsFixedNotationHolds) {
+  std::mt19937_64 random(11);
+  std::uniform_real_distribution<double> exponent(-3, 0);
+  for (int i = 0; i < 20000; ++i) {
+    const double value = std::pow(10.0, exponent(random)) * (i % 2 ? 1 : -1);
+    if (std::abs(value) >= 0.99) continue;  // rounding up to 1 adds a digit before the point
+    bool is_exact = true;
+    const std::string text = nastran(value, 16, is_exact);
+    if (is_exact) continue;
+    const int decade = static_cast<int>(std::floor(std::log10(std::abs(value))));  // -1, -2 or -3
+    const int sign = value < 0 ? 1 : 0;
+    const int fixed_digits = 16 - sign - 1 + (decade + 1);  // ".0d...": the point and the zeros
+    const int exponent_digits = 16 - sign - 1 - 2;          // "d.ddd-1": the point and the exponent
+    const int best = std::max(fixed_digits, exponent_digits);
+    const double back = read_nastran(text);
+    EXPECT_LE(std::abs(back - value), std::abs(value) * 0.5 * std::pow(10.0, 1 - best) * (1 + 1e-9))
+        << value << " -> " << text;
+  }
 }
 
 // For random doubles of every magnitude: the text fits; it reads back exactly whenever the shortest

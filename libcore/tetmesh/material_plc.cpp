@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <limits>
 #include <map>
-#include <unordered_map>
 
 #include "libcore/errors.h"
 
@@ -206,34 +205,59 @@ MaterialPlc material_plc(const SurfaceMesh& mesh, const MaterialCheck& check, co
 MaterialFaces material_faces(TetMesh& tets, const std::vector<MaterialPair>& pairs) {
   MaterialFaces result;
   result.faces = tets.faces.size();
-  // The tets on each face, by its sorted corners.
+  // The tets on each face, found by sorting: the faces by their sorted corners,
+  // and every tet face whose three corners are all on the surface (few of a
+  // fine mesh's faces) the same way, then one merge. A hash map of all the
+  // tets' faces took longer than TetGen's output on the frog's 17 million tets.
   struct TetsOnFace {
     int first = -1, second = -1;
   };
-  std::unordered_map<std::uint64_t, std::vector<std::pair<std::array<int, 3>, TetsOnFace>>> on_face;
-  const auto hash = [](const std::array<int, 3>& k) {
-    return (static_cast<std::uint64_t>(k[0]) * 0x9E3779B97F4A7C15ULL) ^
-           (static_cast<std::uint64_t>(k[1]) * 0xC2B2AE3D27D4EB4FULL) ^ static_cast<std::uint64_t>(k[2]);
+  struct Keyed {
+    std::array<int, 3> key;
+    int index;  // face or tet
+    bool operator<(const Keyed& o) const { return key != o.key ? key < o.key : index < o.index; }
   };
   const auto sorted = [](std::array<int, 3> k) {
     std::sort(k.begin(), k.end());
     return k;
   };
-  on_face.reserve(tets.faces.size());
-  for (const auto& f : tets.faces) {
-    const auto k = sorted(f);
-    on_face[hash(k)].push_back({k, {}});
+  std::vector<char> on_surface(tets.points.size(), 0);
+  std::vector<Keyed> faces;
+  faces.reserve(tets.faces.size());
+  for (std::size_t n = 0; n < tets.faces.size(); ++n) {
+    faces.push_back({sorted(tets.faces[n]), static_cast<int>(n)});
+    for (const int v : tets.faces[n]) on_surface[static_cast<std::size_t>(v)] = 1;
   }
   static constexpr int opposite[4][3] = {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}};
+  std::vector<Keyed> tet_faces;
   for (std::size_t t = 0; t < tets.tets.size(); ++t)
     for (const auto& o : opposite) {
-      const auto k = sorted({tets.tets[t][static_cast<std::size_t>(o[0])], tets.tets[t][static_cast<std::size_t>(o[1])],
-                             tets.tets[t][static_cast<std::size_t>(o[2])]});
-      const auto it = on_face.find(hash(k));
-      if (it == on_face.end()) continue;
-      for (auto& [key, on] : it->second)
-        if (key == k) (on.first < 0 ? on.first : on.second) = static_cast<int>(t);
+      const std::array<int, 3> k = {tets.tets[t][static_cast<std::size_t>(o[0])],
+                                    tets.tets[t][static_cast<std::size_t>(o[1])],
+                                    tets.tets[t][static_cast<std::size_t>(o[2])]};
+      if (on_surface[static_cast<std::size_t>(k[0])] && on_surface[static_cast<std::size_t>(k[1])] &&
+          on_surface[static_cast<std::size_t>(k[2])])
+        tet_faces.push_back({sorted(k), static_cast<int>(t)});
     }
+  std::sort(faces.begin(), faces.end());
+  std::sort(tet_faces.begin(), tet_faces.end());
+  std::vector<TetsOnFace> on_face(tets.faces.size());
+  for (std::size_t a = 0, b = 0; a < faces.size() && b < tet_faces.size();) {
+    if (faces[a].key < tet_faces[b].key) {
+      ++a;
+    } else if (tet_faces[b].key < faces[a].key) {
+      ++b;
+    } else {
+      // Every copy of a face (a duplicate in TetGen's list) gets the tets.
+      std::size_t end_b = b;
+      while (end_b < tet_faces.size() && tet_faces[end_b].key == faces[a].key) ++end_b;
+      for (const auto key = faces[a].key; a < faces.size() && faces[a].key == key; ++a) {
+        TetsOnFace& on = on_face[static_cast<std::size_t>(faces[a].index)];
+        for (std::size_t k = b; k < end_b; ++k) (on.first < 0 ? on.first : on.second) = tet_faces[k].index;
+      }
+      b = end_b;
+    }
+  }
   const auto attribute = [&tets](int tet) {
     return tet < 0 || !tets.has_region() ? -1.0 : tets.region(static_cast<std::size_t>(tet));
   };
@@ -249,9 +273,7 @@ MaterialFaces material_faces(TetMesh& tets, const std::vector<MaterialPair>& pai
     if (!is_outer) ++result.interface_faces;
     tets.face_marker[n] = label;
     auto& face = tets.faces[n];
-    TetsOnFace on;
-    for (const auto& [key, o] : on_face[hash(sorted(face))])
-      if (key == sorted(face)) on = o;
+    const TetsOnFace on = on_face[n];
     const double a1 = attribute(on.first), a2 = attribute(on.second);
     const std::int32_t other = std::min(region, region2);  // 0 outside: a filled cavity's tets have attribute 0
     const bool is_pair = on.second >= 0 && ((a1 == label && a2 == other) || (a1 == other && a2 == label));

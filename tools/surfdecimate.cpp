@@ -134,6 +134,8 @@ void run(const core::cli::Args& args, core::cli::Report& report) {
   report.add("operations", result.operations);
   if (std::isfinite(params.max_error)) report.add("refused_by_max_error", result.refused_by_error);
   if (params.method == core::DecimateMethod::pro) report.add("vertex_splits", result.vertex_splits);
+  if (params.method == core::DecimateMethod::pro && materials_before)
+    report.add("junction_removals", result.junction_removals);
   report.add("topology_in", to_json(result.topology_in));
   report.add("topology_out", to_json(result.topology_out));
   if (materials_before) {

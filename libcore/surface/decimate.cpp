@@ -17,7 +17,8 @@ void check_params(const DecimateParams& p) {
   }
   if (!(p.max_error > 0)) throw UsageError("max error must be positive, got " + std::to_string(p.max_error));
   for (double angle : {p.feature_angle, p.split_angle, p.max_normal_change}) {
-    if (!(angle >= 0 && angle <= 180)) throw UsageError("angles must be in [0, 180] degrees, got " + std::to_string(angle));
+    if (!(angle >= 0 && angle <= 180))
+      throw UsageError("angles must be in [0, 180] degrees, got " + std::to_string(angle));
   }
   if (!(p.min_split_aspect >= 0) || !(p.min_face_quality >= 0 && p.min_face_quality <= 1)) {
     throw UsageError("split aspect and face quality limits must be in [0, 1]");
@@ -30,11 +31,13 @@ void check_mesh(const SurfaceMesh& mesh) {
   const int n = static_cast<int>(mesh.points.size());
   for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
     for (int v : mesh.triangles[f]) {
-      if (v < 0 || v >= n) throw InputError("face " + std::to_string(f) + " refers to missing vertex " + std::to_string(v));
+      if (v < 0 || v >= n)
+        throw InputError("face " + std::to_string(f) + " refers to missing vertex " + std::to_string(v));
     }
   }
   for (std::size_t v = 0; v < mesh.points.size(); ++v) {
-    if (!is_finite(mesh.points[v])) throw InputError("vertex " + std::to_string(v) + " has a NaN or infinite coordinate");
+    if (!is_finite(mesh.points[v]))
+      throw InputError("vertex " + std::to_string(v) + " has a NaN or infinite coordinate");
   }
 }
 
@@ -81,8 +84,9 @@ DecimateResult decimate(SurfaceMesh& mesh, const DecimateParams& params, Progres
   result.topology_in = summarize_topology(mesh);
   {
     std::vector<char> used(mesh.points.size(), 0);
-    for (const auto& t : mesh.triangles) used[static_cast<std::size_t>(t[0])] = used[static_cast<std::size_t>(t[1])] =
-        used[static_cast<std::size_t>(t[2])] = 1;
+    for (const auto& t : mesh.triangles)
+      used[static_cast<std::size_t>(t[0])] = used[static_cast<std::size_t>(t[1])] =
+          used[static_cast<std::size_t>(t[2])] = 1;
     for (char u : used) result.vertices_in += static_cast<std::size_t>(u);
   }
   const double n = static_cast<double>(result.faces_in);
@@ -102,9 +106,9 @@ DecimateResult decimate(SurfaceMesh& mesh, const DecimateParams& params, Progres
     if (params.locked[v]) work.lock(static_cast<int>(v));
   std::unique_ptr<decimation::ErrorBound> bound;
   if (std::isfinite(params.max_error)) bound = std::make_unique<decimation::ErrorBound>(mesh, params.max_error);
-  const decimation::MethodStats stats =
-      params.method == DecimateMethod::quadric ? decimation::decimate_quadric(work, target, params, bound.get(), progress)
-                                                : decimation::decimate_pro(work, target, params, bound.get(), progress);
+  const decimation::MethodStats stats = params.method == DecimateMethod::quadric
+                                            ? decimation::decimate_quadric(work, target, params, bound.get(), progress)
+                                            : decimation::decimate_pro(work, target, params, bound.get(), progress);
   mesh = work.to_surface(mesh);
 
   result.faces_out = mesh.n_triangles();
@@ -113,9 +117,11 @@ DecimateResult decimate(SurfaceMesh& mesh, const DecimateParams& params, Progres
   result.operations = stats.operations;
   result.refused_by_error = stats.refused_by_error;
   result.vertex_splits = stats.vertex_splits;
+  result.junction_removals = stats.junction_removals;
   result.topology_out = summarize_topology(mesh);
   if (!result.is_topology_preserved()) {
-    const std::string change = "topology changed from " + describe(result.topology_in) + " to " + describe(result.topology_out);
+    const std::string change =
+        "topology changed from " + describe(result.topology_in) + " to " + describe(result.topology_out);
     if (params.preserve_topology) throw ProcessingError("decimation did not preserve the topology: " + change);
     log::warn(change);
   }

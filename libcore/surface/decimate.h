@@ -56,13 +56,14 @@ struct DecimateParams {
   double max_error = std::numeric_limits<double>::infinity();
   //! Keep genus and shell count; pro: no splitting. Checked after decimation either way.
   bool preserve_topology = false;
-  double feature_angle = 15.0;  //!< pro: degrees between face normals that make an edge a feature (vtkDecimatePro's default)
-  double split_angle = 75.0;    //!< pro without preserve_topology: feature angle used for splitting, degrees
+  double feature_angle =
+      15.0;  //!< pro: degrees between face normals that make an edge a feature (vtkDecimatePro's default)
+  double split_angle = 75.0;             //!< pro without preserve_topology: feature angle used for splitting, degrees
   bool boundary_vertex_deletion = true;  //!< pro: boundary vertices may be removed (the rim is then straightened)
-  double min_split_aspect = 0.05;  //!< pro: smallest accepted split aspect ratio (distance / split line length)
-  int max_vertex_degree = 25;      //!< pro: vertices with more faces are not removed (vtkDecimatePro's Degree)
-  double max_normal_change = 90.0;  //!< quadric: largest rotation of a face normal in one collapse, degrees
-  double min_face_quality = 0.1;    //!< quadric: needle limit, 4 sqrt(3) area / sum of squared edges (1 equilateral)
+  double min_split_aspect = 0.05;        //!< pro: smallest accepted split aspect ratio (distance / split line length)
+  int max_vertex_degree = 25;            //!< pro: vertices with more faces are not removed (vtkDecimatePro's Degree)
+  double max_normal_change = 90.0;       //!< quadric: largest rotation of a face normal in one collapse, degrees
+  double min_face_quality = 0.1;  //!< quadric: needle limit, 4 sqrt(3) area / sum of squared edges (1 equilateral)
   //! Per input vertex, non-zero: never moved or removed (a collapse may still end on it); empty = none.
   std::vector<char> locked;
 };
@@ -70,18 +71,17 @@ struct DecimateParams {
 //! Counts that decimation should not change (whole mesh, isolated vertices excluded), and the
 //! boundary edge count.
 struct SurfaceTopologySummary {
-  long euler_characteristic = 0;  //!< V - E + F
-  int shells = 0;                 //!< connected components of faces
+  long euler_characteristic = 0;   //!< V - E + F
+  int shells = 0;                  //!< connected components of faces
   std::size_t boundary_loops = 0;  //!< holes
   std::size_t boundary_edges = 0;  //!< reported only: decimation shortens rims
   std::size_t non_manifold_edges = 0;
-  int genus = -1;                 //!< sum over shells, when every shell is manifold and orientable; else -1
+  int genus = -1;  //!< sum over shells, when every shell is manifold and orientable; else -1
 
   //! Same topology: everything but the number of boundary edges agrees.
   friend bool operator==(const SurfaceTopologySummary& a, const SurfaceTopologySummary& b) {
     return a.euler_characteristic == b.euler_characteristic && a.shells == b.shells &&
-           a.boundary_loops == b.boundary_loops && a.non_manifold_edges == b.non_manifold_edges &&
-           a.genus == b.genus;
+           a.boundary_loops == b.boundary_loops && a.non_manifold_edges == b.non_manifold_edges && a.genus == b.genus;
   }
   friend bool operator!=(const SurfaceTopologySummary& a, const SurfaceTopologySummary& b) { return !(a == b); }
 };
@@ -93,13 +93,20 @@ struct DecimateResult {
   DecimateMethod method = DecimateMethod::quadric;
   std::size_t faces_in = 0, faces_out = 0;
   std::size_t vertices_in = 0, vertices_out = 0;  //!< vertices used by a face
-  double reduction_asked = 0;     //!< the fraction asked for (from target_faces when given)
-  double reduction_achieved = 0;  //!< 1 - faces_out / faces_in
-  std::size_t operations = 0;     //!< collapses (quadric) or vertex removals (pro)
-  std::size_t refused_by_error = 0;  //!< operations refused by max_error
-  std::size_t vertex_splits = 0;  //!< pro without preserve_topology: vertices split
+  double reduction_asked = 0;                     //!< the fraction asked for (from target_faces when given)
+  double reduction_achieved = 0;                  //!< 1 - faces_out / faces_in
+  std::size_t operations = 0;                     //!< collapses (quadric) or vertex removals (pro)
+  std::size_t refused_by_error = 0;               //!< operations refused by max_error
+  std::size_t vertex_splits = 0;                  //!< pro without preserve_topology: vertices split
+  //! pro on a multi-material surface: inner vertices of junction curves removed, each taking one
+  //! non-manifold edge with it (the curve keeps its ends and its sheets)
+  std::size_t junction_removals = 0;
   SurfaceTopologySummary topology_in, topology_out;
-  bool is_topology_preserved() const { return topology_in == topology_out; }
+  bool is_topology_preserved() const {
+    SurfaceTopologySummary out = topology_out;
+    out.non_manifold_edges += junction_removals;
+    return topology_in == out;
+  }
 };
 
 //! \brief Reduces `mesh` in place (its vertices renumbered in their original order, isolated ones

@@ -23,7 +23,7 @@ constexpr double pi = 3.14159265358979323846;
 
 std::size_t idx(int i) { return static_cast<std::size_t>(i); }
 
-enum class VertexType { simple, boundary, interior_edge, corner, non_manifold, degenerate, fixed };
+enum class VertexType { simple, boundary, interior_edge, junction, corner, non_manifold, degenerate, fixed };
 
 //! A vertex's star, ordered: face i is (v, loop[i], loop[i + 1]) (closed: modulo the loop's size).
 struct Star {
@@ -35,13 +35,19 @@ struct Star {
   std::vector<double> areas;
   Vec3 normal;                // area-weighted average, unit
   Vec3 centre;                // area-weighted face centres
-  int feature[2] = {-1, -1};  // loop indices of the two feature (or boundary) neighbours
+  int feature[2] = {-1, -1};  // loop indices of the two feature (or boundary) neighbours; a
+                              // junction vertex's two curve neighbours (vertex ids)
   std::vector<int> features;  // loop indices of every feature edge (v, loop[i]), ascending
   double error = 0;           // squared distance, mm^2
+  // A junction vertex: one polygon per sheet, from one curve neighbour to the other in the order
+  // of the sheet's faces (which `faces` lists sheet by sheet), and the sheet's normal.
+  std::vector<std::vector<int>> sheets;
+  std::vector<Vec3> sheet_normals;
 };
 
 bool is_removable(VertexType t) {
-  return t == VertexType::simple || t == VertexType::boundary || t == VertexType::interior_edge;
+  return t == VertexType::simple || t == VertexType::boundary || t == VertexType::interior_edge ||
+         t == VertexType::junction;
 }
 
 struct Entry {
@@ -176,7 +182,9 @@ class ProDecimator {
     s.type = VertexType::fixed;
     const auto& around = mesh_.faces_of(v);
     if (around.empty()) return false;
-    if (mesh_.is_locked(v) || static_cast<int>(around.size()) >= params_.max_vertex_degree) return true;
+    if (static_cast<int>(around.size()) >= params_.max_vertex_degree) return true;
+    if (mesh_.is_junction(v)) return evaluate_junction(v, s);
+    if (mesh_.is_locked(v)) return true;
 
     // Each face (v, a, b) continues the loop from a to b.
     pairs_.clear();
@@ -276,10 +284,87 @@ class ProDecimator {
       s.error = d * d;
     } else if (n_features == 2) {
       s.type = VertexType::interior_edge;
-      s.error = squared_distance_to_line(x, mesh_.point(s.loop[idx(s.feature[0])]), mesh_.point(s.loop[idx(s.feature[1])]));
+      s.error =
+          squared_distance_to_line(x, mesh_.point(s.loop[idx(s.feature[0])]), mesh_.point(s.loop[idx(s.feature[1])]));
     } else {
       s.type = VertexType::corner;
     }
+    return true;
+  }
+
+  //! Classifies a vertex on a junction curve of a multi-material surface: removable (type
+  //! junction) when it lies inside one curve, i.e. exactly two of its edges are non-manifold (to
+  //! its curve neighbours u and w), every other edge has two faces, and its faces make k >= 3
+  //! sheets, each a consistently oriented fan of one region pair from u to w with at least two
+  //! faces, with at most one feature edge among the sheets' inner edges. Removing it replaces the
+  //! curve's two edges by (u, w) and triangulates each sheet's
+  //! polygon on its own plane: the curve is decimated as a curve and every sheet stays shared.
+  //! The error is the squared distance to the line (u, w), as for a vertex on a feature edge.
+  bool evaluate_junction(int v, Star& s) {
+    s.sheets.clear();
+    s.sheet_normals.clear();
+    mesh_.neighbours(v, sorted_);
+    int ends[2] = {-1, -1}, n_ends = 0;
+    for (int x : sorted_) {
+      const int valence = mesh_.edge_valence(v, x);
+      if (valence >= 3) {
+        if (n_ends == 2) return true;
+        ends[n_ends++] = x;
+      } else if (valence != 2) {
+        return true;
+      }
+    }
+    if (n_ends != 2) return true;
+    const auto& around = mesh_.faces_of(v);
+    pairs_.clear();
+    for (int f : around) {
+      const auto& t = mesh_.face(f);
+      const std::size_t i = t[0] == v ? 0 : (t[1] == v ? 1 : 2);
+      pairs_.push_back({t[(i + 1) % 3], t[(i + 2) % 3], f});
+    }
+    const auto is_end = [&ends](int x) { return x == ends[0] || x == ends[1]; };
+    const Vec3 x = mesh_.point(v);
+    visited_.assign(pairs_.size(), 0);
+    int creases = 0;  // feature edges inside the sheets
+    for (std::size_t first = 0; first < pairs_.size(); ++first) {
+      if (!is_end(pairs_[first][0])) continue;
+      std::vector<int> polygon = {pairs_[first][0]};
+      const std::uint64_t label = mesh_.label(pairs_[first][2]);
+      Vec3 normal, previous;
+      for (std::size_t current = first;;) {
+        if (visited_[current]) return true;
+        visited_[current] = 1;
+        const auto& t = pairs_[current];
+        if (mesh_.label(t[2]) != label) return true;
+        const Vec3 n2 = area_normal(x, mesh_.point(t[0]), mesh_.point(t[1]));
+        const double n_length = norm(n2);
+        const Vec3 unit = n_length > 0 ? (1.0 / n_length) * n2 : Vec3{};
+        if (current != first && dot(previous, unit) <= cos_feature_) ++creases;
+        previous = unit;
+        normal = normal + n2;
+        s.faces.push_back(t[2]);
+        polygon.push_back(t[1]);
+        if (is_end(t[1])) break;
+        current = pairs_.size();
+        for (std::size_t k = 0; k < pairs_.size(); ++k)
+          if (pairs_[k][0] == t[1]) current = k;
+        if (current == pairs_.size()) return true;  // the sheet's orientation turns: not a fan
+      }
+      if (polygon.back() == polygon.front() || polygon.size() < 3) return true;  // a loop, or one face
+      const double length = norm(normal);
+      if (!(length > 0)) return true;
+      s.sheets.push_back(std::move(polygon));
+      s.sheet_normals.push_back((1.0 / length) * normal);
+    }
+    // A curve's corner (creases off it on two sheets, like a box corner cut by an interface) stays,
+    // as a corner does on one material; one crease ends there as an edge ends at a simple vertex.
+    if (s.faces.size() != around.size() || s.sheets.size() < 3 || creases > 1) return true;
+    s.loop = {ends[0], ends[1]};
+    for (const auto& polygon : s.sheets) s.loop.insert(s.loop.end(), polygon.begin() + 1, polygon.end() - 1);
+    s.type = VertexType::junction;
+    s.feature[0] = ends[0];
+    s.feature[1] = ends[1];
+    s.error = squared_distance_to_line(x, mesh_.point(ends[0]), mesh_.point(ends[1]));
     return true;
   }
 
@@ -353,14 +438,25 @@ class ProDecimator {
   bool try_remove(int v, const Star& s) {
     triangles_.clear();
     const std::size_t n = s.loop.size();
-    if (s.type == VertexType::simple) {
+    origins_.clear();
+    if (s.type == VertexType::junction) {
+      if (mesh_.edge_valence(s.feature[0], s.feature[1]) != 0) return false;
+      std::size_t first_face = 0;
+      for (std::size_t k = 0; k < s.sheets.size(); ++k) {
+        if (!triangulate(s.sheets[k], s.sheet_normals[k])) return false;
+        origins_.resize(triangles_.size(), mesh_.origin(s.faces[first_face]));
+        first_face += s.sheets[k].size() - 1;
+      }
+      if (triangles_.size() + s.sheets.size() != s.faces.size()) return false;
+    } else if (s.type == VertexType::simple) {
       if (!triangulate(s.loop, s.normal)) return false;
     } else if (s.type == VertexType::interior_edge) {
       // The feature line is the first split: each side is triangulated on its own plane.
       const std::size_t f0 = idx(s.feature[0]), f1 = idx(s.feature[1]);
       const bool is_loop_edge = f1 == f0 + 1 || (f0 == 0 && f1 == n - 1);
       if (!is_loop_edge && mesh_.edge_valence(s.loop[f0], s.loop[f1]) != 0) return false;
-      poly_.assign(s.loop.begin() + static_cast<std::ptrdiff_t>(f0), s.loop.begin() + static_cast<std::ptrdiff_t>(f1) + 1);
+      poly_.assign(s.loop.begin() + static_cast<std::ptrdiff_t>(f0),
+                   s.loop.begin() + static_cast<std::ptrdiff_t>(f1) + 1);
       if (!triangulate(poly_, half_normal(s, f0, f1))) return false;
       poly_.assign(s.loop.begin() + static_cast<std::ptrdiff_t>(f1), s.loop.end());
       poly_.insert(poly_.end(), s.loop.begin(), s.loop.begin() + static_cast<std::ptrdiff_t>(f0) + 1);
@@ -374,11 +470,13 @@ class ProDecimator {
         if (!triangulate(s.loop, s.normal)) return false;
       }
     }
-    if (triangles_.size() + (s.is_closed ? 2 : 1) != s.faces.size()) return false;  // guards the recursion
+    if (s.type != VertexType::junction && triangles_.size() + (s.is_closed ? 2 : 1) != s.faces.size())
+      return false;  // guards the recursion
 
     if (bound_) {
       new_geometry_.clear();
-      for (const auto& t : triangles_) new_geometry_.push_back({mesh_.point(t[0]), mesh_.point(t[1]), mesh_.point(t[2])});
+      for (const auto& t : triangles_)
+        new_geometry_.push_back({mesh_.point(t[0]), mesh_.point(t[1]), mesh_.point(t[2])});
       if (!bound_->allows(s.faces, new_geometry_)) {
         ++stats_.refused_by_error;
         is_refused_by_bound_[idx(v)] = 1;
@@ -386,15 +484,17 @@ class ProDecimator {
       }
     }
 
-    const int origin = mesh_.origin(s.faces.front());
+    // New faces carry the region of the faces they replace: one origin, or one per sheet.
+    origins_.resize(triangles_.size(), mesh_.origin(s.faces.front()));
     for (int f : s.faces) mesh_.remove_face(f);
     new_ids_.clear();
     for (std::size_t i = 0; i < triangles_.size(); ++i) {
       const int id = mesh_.add_face(triangles_[i], s.faces[i]);
-      mesh_.set_origin(id, origin);
+      mesh_.set_origin(id, origins_[i]);
       new_ids_.push_back(id);
     }
     if (bound_) bound_->commit(new_ids_);
+    if (s.type == VertexType::junction) ++stats_.junction_removals;
     ++version_[idx(v)];
     // The loop's vertices have new stars: evaluate them again.
     loop_copy_ = s.loop;
@@ -417,7 +517,8 @@ class ProDecimator {
   // Scratch.
   Star star_, other_;
   std::vector<std::array<int, 3>> pairs_;
-  std::vector<int> sorted_, poly_, new_ids_, loop_copy_;
+  std::vector<int> sorted_, poly_, new_ids_, loop_copy_, origins_;
+  std::vector<char> visited_;
   std::vector<std::array<int, 3>> triangles_;
   std::vector<Triangle> new_geometry_;
 };

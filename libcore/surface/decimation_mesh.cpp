@@ -25,14 +25,26 @@ Mesh::Mesh(const SurfaceMesh& input)
       for (int v : f) lock(v);
     }
   }
+  // On a multi-material surface the vertices of non-manifold edges, of fans that meet, and of
+  // faces of different region pairs are on junction curves: they are locked as `junction`, which a
+  // method that knows how to remove a curve's inner vertex (decimate_pro) may still do; elsewhere
+  // such places are locked outright.
+  const bool is_multi_material = input.has_region() && input.has_region2();
+  const auto lock_or_junction = [this, is_multi_material](int v) {
+    if (!is_multi_material) {
+      lock(v);
+    } else if (is_locked_[idx(v)] == 0) {
+      is_locked_[idx(v)] = junction;
+    }
+  };
   const SurfaceTopology topology(input);
   for (std::size_t e = 0; e < topology.n_edges(); ++e) {
     if (topology.is_non_manifold_edge(static_cast<int>(e)) || topology.is_inconsistent_edge(static_cast<int>(e))) {
-      for (int v : topology.edge(static_cast<int>(e))) lock(v);
+      for (int v : topology.edge(static_cast<int>(e))) lock_or_junction(v);
     }
   }
   for (std::size_t v = 0; v < points_.size(); ++v) {
-    if (topology.fan_count(static_cast<int>(v)) > 1) lock(static_cast<int>(v));
+    if (topology.fan_count(static_cast<int>(v)) > 1) lock_or_junction(static_cast<int>(v));
   }
   // Region interfaces stay where they are: a vertex whose faces differ in region or region2.
   if (input.has_region() || input.has_region2()) {
@@ -40,11 +52,19 @@ Mesh::Mesh(const SurfaceMesh& input)
       const std::size_t i = idx(f);
       return std::make_pair(input.has_region() ? input.region[i] : 0, input.has_region2() ? input.region2[i] : 0);
     };
+    if (is_multi_material) {
+      face_label_.reserve(faces_.size());
+      for (std::size_t f = 0; f < faces_.size(); ++f) {
+        const auto [a, b] = label(static_cast<int>(f));
+        face_label_.push_back((static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) |
+                              static_cast<std::uint32_t>(b));
+      }
+    }
     for (std::size_t v = 0; v < points_.size(); ++v) {
       const auto& around = vertex_faces_[v];
       for (int f : around) {
         if (label(f) != label(around.front())) {
-          lock(static_cast<int>(v));
+          lock_or_junction(static_cast<int>(v));
           break;
         }
       }

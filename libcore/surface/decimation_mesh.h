@@ -17,7 +17,8 @@ namespace core::decimation {
 class Mesh {
  public:
   //! Copies `input`; vertices on region interfaces, non-manifold vertices and edges, and the
-  //! vertices of faces with a repeated index are locked (never moved or removed).
+  //! vertices of faces with a repeated index are locked (never moved or removed); on a
+  //! multi-material surface (region and region2) all but the last are locked as `junction`.
   //! \pre indices valid (checked by decimate())
   explicit Mesh(const SurfaceMesh& input);
 
@@ -31,7 +32,13 @@ class Mesh {
   void set_point(int v, Vec3 p) { points_[idx(v)] = p; }
   const std::vector<int>& faces_of(int v) const { return vertex_faces_[idx(v)]; }
   bool is_locked(int v) const { return is_locked_[idx(v)] != 0; }
+  //! Locked only for being on a junction curve of a multi-material surface (a non-manifold edge,
+  //! fans that meet, faces of different region pairs): a method may still remove it along its curve.
+  bool is_junction(int v) const { return is_locked_[idx(v)] == junction; }
   void lock(int v) { is_locked_[idx(v)] = 1; }
+  //! The region pair of face f's input face (region in the high 32 bits), on a multi-material
+  //! surface; 0 otherwise.
+  std::uint64_t label(int f) const { return face_label_.empty() ? 0 : face_label_[idx(face_origin_[idx(f)])]; }
 
   //! Removes face f from the mesh (and from its vertices' lists).
   void remove_face(int f);
@@ -64,7 +71,9 @@ class Mesh {
   std::vector<std::array<int, 3>> faces_;  // faces_[f][0] == -1: dead
   std::vector<int> face_origin_;           // input face whose attributes (region) a face carries
   std::vector<std::vector<int>> vertex_faces_;
-  std::vector<std::uint8_t> is_locked_;
+  static constexpr std::uint8_t junction = 2;
+  std::vector<std::uint8_t> is_locked_;    // 0 free, 1 locked, junction
+  std::vector<std::uint64_t> face_label_;  // per input face, on a multi-material surface
   std::size_t alive_faces_ = 0;
   mutable std::vector<std::uint32_t> mark_;  // scratch for neighbours()
   mutable std::uint32_t stamp_ = 0;

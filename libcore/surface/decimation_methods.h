@@ -15,12 +15,13 @@ struct MethodStats {
   std::size_t operations = 0;
   std::size_t refused_by_error = 0;
   std::size_t vertex_splits = 0;
+  std::size_t junction_removals = 0;  //!< inner vertices of junction curves removed (pro)
 };
 
 //! Garland-Heckbert edge collapse until `target_faces` faces remain or no collapse is allowed.
 //! \param bound the max_error bound, or nullptr
-MethodStats decimate_quadric(Mesh& mesh, std::size_t target_faces, const DecimateParams& params,
-                             ErrorBound* bound, const Progress& progress);
+MethodStats decimate_quadric(Mesh& mesh, std::size_t target_faces, const DecimateParams& params, ErrorBound* bound,
+                             const Progress& progress);
 
 //! vtkDecimatePro-style vertex removal until `target_faces` faces remain or no vertex can go.
 MethodStats decimate_pro(Mesh& mesh, std::size_t target_faces, const DecimateParams& params, ErrorBound* bound,

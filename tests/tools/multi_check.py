@@ -52,6 +52,41 @@ def read_ascii_ply(path):
     return points, faces, region, region2
 
 
+def junction_curves(points, faces, region, region2, junction, degree):
+    """Each junction curve as [its two end corners (sorted positions), the region pairs of its sheets];
+    a closed curve without corners as [None, its sheets]; sorted. Decimating or smoothing along a
+    curve keeps this list."""
+    pairs_on_edge = collections.defaultdict(list)
+    for f, (a, b, c) in enumerate(faces):
+        for u, v in ((a, b), (b, c), (c, a)):
+            pairs_on_edge[(min(u, v), max(u, v))].append([region[f], region2[f]])
+    around = collections.defaultdict(list)
+    for u, v in junction:
+        around[u].append(v)
+        around[v].append(u)
+    done, curves = set(), []
+    def walk(start, first):
+        path, previous, here = [start], start, first
+        while degree[here] == 2 and here != start:
+            path.append(here)
+            previous, here = here, next(w for w in around[here] if w != previous)
+        path.append(here)
+        return path
+    for start in sorted(v for v, n in degree.items() if n != 2) + sorted(v for v, n in degree.items() if n == 2):
+        for first in around[start]:
+            edge = (min(start, first), max(start, first))
+            if edge in done:
+                continue
+            path = walk(start, first)
+            for u, v in zip(path, path[1:]):
+                done.add((min(u, v), max(u, v)))
+            sheets = sorted(pairs_on_edge[edge])
+            is_closed = degree[start] == 2
+            ends = None if is_closed else sorted([round(c, 6) for c in points[path[0]]] + [round(c, 6) for c in points[path[-1]]])
+            curves.append([ends, sheets])
+    return sorted(curves, key=json.dumps)
+
+
 def surface(path):
     points, faces, region, region2 = read_ascii_ply(path)
     volume = collections.defaultdict(float)
@@ -76,7 +111,7 @@ def surface(path):
     junction = [e for e, n in edges.items() if n >= 3]
     degree = collections.Counter(v for e in junction for v in e)
     corners = sorted([round(c, 6) for c in points[v]] for v, n in degree.items() if n != 2)
-    print(json.dumps({"volume": {str(k): v for k, v in sorted(volume.items())},
+    print(json.dumps({"junction_curves": junction_curves(points, faces, region, region2, junction, degree),"volume": {str(k): v for k, v in sorted(volume.items())},
                       "triangles": {str(k): v for k, v in sorted(triangles.items())},
                       "faces": len(faces), "unmatched_edges": unmatched, "duplicate_triangles": duplicates,
                       "junction_edges": len(junction), "junction_corners": len(corners), "corner_points": corners,

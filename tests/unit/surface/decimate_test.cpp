@@ -15,6 +15,7 @@
 #include "formats/ply.h"
 #include "libcore/errors.h"
 #include "libcore/surface/hausdorff.h"
+#include "libcore/surface/self_intersections.h"
 #include "libcore/surface/topology.h"
 #include "tests/support/test_support.h"
 #include "tests/unit/surface/decimation_shapes.h"
@@ -73,8 +74,9 @@ std::set<std::tuple<double, double, double>> boundary_positions(const SurfaceMes
 double total_area(const SurfaceMesh& m) {
   double a = 0;
   for (const auto& t : m.triangles) {
-    a += 0.5 * core::norm(core::cross(m.points[static_cast<std::size_t>(t[1])] - m.points[static_cast<std::size_t>(t[0])],
-                                      m.points[static_cast<std::size_t>(t[2])] - m.points[static_cast<std::size_t>(t[0])]));
+    a += 0.5 *
+         core::norm(core::cross(m.points[static_cast<std::size_t>(t[1])] - m.points[static_cast<std::size_t>(t[0])],
+                                m.points[static_cast<std::size_t>(t[2])] - m.points[static_cast<std::size_t>(t[0])]));
   }
   return a;
 }
@@ -155,8 +157,8 @@ TEST(DecimateQuadric, KeepsTheCornersOfACube) {
         EXPECT_LT(nearest, 1e-9) << "corner " << x << " " << y << " " << z;  // up to the 3x3 solve's rounding
       }
   for (const Vec3& q : cube.points) {
-    const double on_face = std::min({std::abs(q.x), std::abs(q.x - 1), std::abs(q.y), std::abs(q.y - 1),
-                                     std::abs(q.z), std::abs(q.z - 1)});
+    const double on_face = std::min(
+        {std::abs(q.x), std::abs(q.x - 1), std::abs(q.y), std::abs(q.y - 1), std::abs(q.z), std::abs(q.z - 1)});
     EXPECT_LT(on_face, 1e-9);
   }
   EXPECT_FALSE(does_self_intersect(cube));
@@ -193,12 +195,15 @@ TEST_P(DecimateSphereTo10Percent, MeetsTheTargetAndKeepsTheSurface) {
   double volume = 0;
   for (const auto& t : sphere.triangles) {
     volume += core::dot(sphere.points[static_cast<std::size_t>(t[0])],
-                        core::cross(sphere.points[static_cast<std::size_t>(t[1])], sphere.points[static_cast<std::size_t>(t[2])])) / 6;
+                        core::cross(sphere.points[static_cast<std::size_t>(t[1])],
+                                    sphere.points[static_cast<std::size_t>(t[2])])) /
+              6;
   }
   EXPECT_NEAR(volume, 4.0 / 3.0 * pi * 125000.0, 0.01 * 4.0 / 3.0 * pi * 125000.0);
 }
 
-INSTANTIATE_TEST_SUITE_P(Methods, DecimateSphereTo10Percent, ::testing::Values(DecimateMethod::quadric, DecimateMethod::pro),
+INSTANTIATE_TEST_SUITE_P(Methods, DecimateSphereTo10Percent,
+                         ::testing::Values(DecimateMethod::quadric, DecimateMethod::pro),
                          [](const auto& method) { return core::to_string(method.param); });
 
 // --- Topology ------------------------------------------------------------------------------------
@@ -223,7 +228,7 @@ TEST(DecimatePro, KeepsGenusOneOfABlockWithATunnel) {
     for (double y : {0.0, 2.0, 4.0, 6.0})
       for (double z : {0.0, 2.0}) {
         const bool is_corner = (x == 0 || x == 6 || y == 0 || y == 6) ? ((x == 0 || x == 6) && (y == 0 || y == 6))
-                                                                       : ((x == 2 || x == 4) && (y == 2 || y == 4));
+                                                                      : ((x == 2 || x == 4) && (y == 2 || y == 4));
         if (is_corner) {
           EXPECT_EQ(after.count({x, y, z}), 1u) << x << " " << y << " " << z;
         }
@@ -298,9 +303,10 @@ TEST_P(DecimateMaxError, BoundsTheSymmetricHausdorffDistance) {
   const auto result = core::decimate(bounded, p);
   const double error = test::reference_hausdorff(input, bounded, 4);
   const double free_error = test::reference_hausdorff(input, free, 4);
-  std::printf("%s, max error %.3g: %zu -> %zu triangles (unbounded: %zu), brute-force Hausdorff %.4f (unbounded %.4f)\n",
-              core::to_string(GetParam()).c_str(), bound, result.faces_in, result.faces_out, unbounded_result.faces_out,
-              error, free_error);
+  std::printf(
+      "%s, max error %.3g: %zu -> %zu triangles (unbounded: %zu), brute-force Hausdorff %.4f (unbounded %.4f)\n",
+      core::to_string(GetParam()).c_str(), bound, result.faces_in, result.faces_out, unbounded_result.faces_out, error,
+      free_error);
   EXPECT_LE(error, bound * (1 + 1e-9));
   EXPECT_GT(free_error, bound) << "the case does not exercise the bound";
   EXPECT_GT(result.reduction_achieved, 0.3) << "the bound should still let decimation work";
@@ -424,11 +430,14 @@ for name, pd in surfaces.items():
 print(json.dumps(result))
 )PY";
   test::write_file(dir.file("vtk_reference.py"), script);
-  const auto run = test::run(std::string(test::python) + " " + dir.file("vtk_reference.py") + " " + dir.path() + " " + frog);
+  const auto run =
+      test::run(std::string(test::python) + " " + dir.file("vtk_reference.py") + " " + dir.path() + " " + frog);
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const auto vtk = nlohmann::json::parse(run.out);
 
-  std::printf("| surface | reduction asked | method | VTK reduction | VTK Hausdorff max | ours reduction | ours Hausdorff max |\n");
+  std::printf(
+      "| surface | reduction asked | method | VTK reduction | VTK Hausdorff max | ours reduction | ours Hausdorff max "
+      "|\n");
   std::printf("|---|---|---|---|---|---|---|\n");
   for (const std::string name : {"blob", "spleen"}) {
     if (!test::file_exists(dir.file(name + ".ply"))) continue;
@@ -445,8 +454,8 @@ print(json.dumps(result))
         const SurfaceMesh vtk_out = formats::read_ply_file(theirs[1].get<std::string>());
         const double h_ours = core::hausdorff(input, ours).symmetric.max;
         const double h_vtk = vtk_out.triangles.empty() ? NAN : core::hausdorff(input, vtk_out).symmetric.max;
-        std::printf("| %s (%zu triangles) | %.2f | %s | %.4f | %.4f | %.4f | %.4f |\n", name.c_str(), input.n_triangles(),
-                    reduction, core::to_string(method).c_str(), theirs[0].get<double>(), h_vtk,
+        std::printf("| %s (%zu triangles) | %.2f | %s | %.4f | %.4f | %.4f | %.4f |\n", name.c_str(),
+                    input.n_triangles(), reduction, core::to_string(method).c_str(), theirs[0].get<double>(), h_vtk,
                     result.reduction_achieved, h_ours);
         EXPECT_TRUE(result.is_topology_preserved());
         if (method == DecimateMethod::pro) {
@@ -460,3 +469,85 @@ print(json.dumps(result))
 }
 
 }  // namespace
+
+// A junction curve: the box [-1, 1] x [-1, 1] x [0, 8] cut by the plane x = 0 into material 1
+// (x < 0) and 2 (x > 0). The interface (2|1) meets the outside (1|0, 2|0) along a rectangle whose
+// inner vertices lie on its straight sides. DecimatePro removes them along the curve (error 0) and
+// keeps its four corners (two creases there), so the curve ends as 4 edges; every face keeps the
+// region pair of where it lies, no vertex moves, the topology stays. Quadric collapse leaves the
+// curve's vertices where they are.
+TEST(Decimate, RemovesAJunctionCurveAlongItself) {
+  constexpr int length = 8;
+  SurfaceMesh box;
+  std::map<std::tuple<double, double, double>, int> index;
+  const auto point = [&](Vec3 p) {
+    const auto [it, is_new] = index.try_emplace({p.x, p.y, p.z}, static_cast<int>(box.points.size()));
+    if (is_new) box.points.push_back(p);
+    return it->second;
+  };
+  // A plane grid from o along du (nu cells) and dv (nv cells), its faces towards `normal`.
+  const auto grid = [&](Vec3 o, Vec3 du, int nu, Vec3 dv, int nv, Vec3 normal, int region, int region2) {
+    const bool flip = dot(cross(du, dv), normal) < 0;
+    for (int i = 0; i < nu; ++i)
+      for (int j = 0; j < nv; ++j) {
+        const int a = point(o + double(i) * du + double(j) * dv), b = point(o + double(i + 1) * du + double(j) * dv),
+                  c = point(o + double(i + 1) * du + double(j + 1) * dv),
+                  d = point(o + double(i) * du + double(j + 1) * dv);
+        for (const std::array<int, 3>& t : {std::array<int, 3>{a, b, c}, std::array<int, 3>{a, c, d}}) {
+          box.triangles.push_back(flip ? std::array<int, 3>{t[0], t[2], t[1]} : t);
+          box.region.push_back(region);
+          box.region2.push_back(region2);
+        }
+      }
+  };
+  const Vec3 x{1, 0, 0}, y{0, 0.5, 0}, z{0, 0, 1};
+  grid({-1, -1, 0}, y, 4, z, length, {-1, 0, 0}, 1, 0);
+  grid({1, -1, 0}, y, 4, z, length, {1, 0, 0}, 2, 0);
+  grid({0, -1, 0}, y, 4, z, length, {-1, 0, 0}, 2, 1);  // the interface, from 2 towards 1
+  for (int m = 1; m <= 2; ++m) {
+    const Vec3 start = {m == 1 ? -1.0 : 0.0, -1, 0};
+    grid(start, x, 1, z, length, {0, -1, 0}, m, 0);
+    grid(start + Vec3{0, 2, 0}, x, 1, z, length, {0, 1, 0}, m, 0);
+    grid(start, x, 1, y, 4, {0, 0, -1}, m, 0);
+    grid(start + Vec3{0, 0, double(length)}, x, 1, y, 4, {0, 0, 1}, m, 0);
+  }
+  const auto expected_pair = [](const SurfaceMesh& mesh, std::size_t f) {
+    Vec3 c;
+    for (int v : mesh.triangles[f]) c = c + (1.0 / 3) * mesh.points[static_cast<std::size_t>(v)];
+    return std::abs(c.x) < 1e-9 ? std::array<int, 2>{2, 1} : std::array<int, 2>{c.x < 0 ? 1 : 2, 0};
+  };
+  const auto junction_edges = [](const SurfaceMesh& mesh) {
+    const core::SurfaceTopology topology(mesh);
+    int n = 0;
+    for (std::size_t e = 0; e < topology.n_edges(); ++e)
+      n += topology.is_non_manifold_edge(static_cast<int>(e)) ? 1 : 0;
+    return n;
+  };
+  const int edges_in = junction_edges(box);
+  ASSERT_EQ(edges_in, 2 * length + 2 * 4);
+  const auto before = positions(box);
+  for (DecimateMethod method : {DecimateMethod::pro, DecimateMethod::quadric}) {
+    SurfaceMesh mesh = box;
+    DecimateParams p = params_for(method, 0.99);  // as far as it goes
+    p.preserve_topology = true;
+    const auto result = core::decimate(mesh, p);
+    const std::string name = core::to_string(method);
+    ASSERT_EQ(mesh.region.size(), mesh.n_triangles());
+    for (std::size_t f = 0; f < mesh.n_triangles(); ++f) {
+      const auto pair = expected_pair(mesh, f);
+      EXPECT_EQ(mesh.region[f], pair[0]) << name << " face " << f;
+      EXPECT_EQ(mesh.region2[f], pair[1]) << name << " face " << f;
+    }
+    for (const Vec3& q : mesh.points) EXPECT_EQ(before.count({q.x, q.y, q.z}), 1u) << name;
+    EXPECT_TRUE(result.is_topology_preserved()) << name;
+    EXPECT_TRUE(core::find_self_intersections(mesh).empty()) << name;
+    if (method == DecimateMethod::pro) {
+      EXPECT_EQ(junction_edges(mesh), 4);
+      EXPECT_EQ(result.junction_removals, static_cast<std::size_t>(edges_in - 4));
+      std::printf("pro on the cut box: %zu -> %zu triangles, junction edges %d -> 4\n", result.faces_in,
+                  result.faces_out, edges_in);
+    } else {
+      EXPECT_EQ(junction_edges(mesh), edges_in);
+    }
+  }
+}

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <future>
 #include <set>
 
 #include "libcore/surface/self_intersections.h"
@@ -16,9 +17,7 @@ nlohmann::json to_json(const IntersectionGuard& guard) {
           {"pairs_left", guard.pairs_left}};
 }
 
-namespace {
-
-std::vector<std::array<int, 2>> intersecting_pairs(const SurfaceMesh& mesh, int threads) {
+std::vector<std::array<int, 2>> intersecting_face_pairs(const SurfaceMesh& mesh, int threads) {
   // Degenerate faces are left out (find_self_intersections' rule): the test needs proper triangles.
   std::vector<char> skip(mesh.triangles.size(), 0);
   for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
@@ -32,6 +31,8 @@ std::vector<std::array<int, 2>> intersecting_pairs(const SurfaceMesh& mesh, int 
   options.threads = threads;
   return find_self_intersections(mesh, options);
 }
+
+namespace {
 
 // Pairs of faces by their corners, so that pairs of two meshes with the same faces compare.
 std::set<std::array<int, 2>> as_set(const std::vector<std::array<int, 2>>& pairs) {
@@ -50,15 +51,20 @@ double mean_edge(const SurfaceMesh& mesh) {
 }  // namespace
 
 IntersectionGuard restore_intersecting(SurfaceMesh& mesh, const std::vector<Vec3>& before, int threads) {
-  IntersectionGuard guard;
   SurfaceMesh input = mesh;
   input.points = before;
-  const auto old_pairs = as_set(intersecting_pairs(input, threads));
+  return restore_intersecting(mesh, before, intersecting_face_pairs(input, threads), threads);
+}
+
+IntersectionGuard restore_intersecting(SurfaceMesh& mesh, const std::vector<Vec3>& before,
+                                       const std::vector<std::array<int, 2>>& input_pairs, int threads) {
+  IntersectionGuard guard;
+  const auto old_pairs = as_set(input_pairs);
   guard.input_pairs = old_pairs.size();
   std::vector<char> is_restored(mesh.points.size(), 0);
   for (;;) {
     std::vector<std::array<int, 2>> created;
-    for (const auto& pair : intersecting_pairs(mesh, threads))
+    for (const auto& pair : intersecting_face_pairs(mesh, threads))
       if (old_pairs.count(pair) == 0) created.push_back(pair);
     if (guard.rounds == 0) guard.created_pairs = created.size();
     guard.pairs_left = created.size();
@@ -87,7 +93,13 @@ IntersectionGuard decimate_without_intersections(SurfaceMesh& mesh, const Decima
                                                  Progress progress) {
   IntersectionGuard guard;
   const SurfaceMesh input = mesh;
-  guard.input_pairs = intersecting_pairs(input, threads).size();
+  // The input's pairs on a thread of their own: decimation is serial.
+  std::future<std::size_t> input_pairs;
+  if (threads > 1)
+    input_pairs = std::async(std::launch::async,
+                             [&input, threads] { return intersecting_face_pairs(input, threads - 1).size(); });
+  else
+    guard.input_pairs = intersecting_face_pairs(input, 1).size();
   const double step = 2 * mean_edge(input);
   DecimateParams locked = params;
   locked.locked.assign(input.points.size(), 0);
@@ -96,7 +108,8 @@ IntersectionGuard decimate_without_intersections(SurfaceMesh& mesh, const Decima
   for (int round = 0;; ++round) {
     mesh = input;
     result = decimate(mesh, locked, progress);
-    const auto pairs = intersecting_pairs(mesh, threads);
+    const auto pairs = intersecting_face_pairs(mesh, threads);
+    if (input_pairs.valid()) guard.input_pairs = input_pairs.get();
     // Decimation renumbers faces, so new pairs are told from the input's by count only.
     const std::size_t created = pairs.size() > guard.input_pairs ? pairs.size() - guard.input_pairs : 0;
     if (round == 0) guard.created_pairs = created;

@@ -11,6 +11,7 @@
 //!   decimation is run again from the input, until no new pair is left or `max_rounds` is reached.
 //! Pairs the input had already are not counted as new (they are the input's; surfrepair removes them).
 
+#include <array>
 #include <cstddef>
 #include <vector>
 
@@ -35,13 +36,23 @@ struct IntersectionGuard {
 //! \brief The guard's counts as the tools report them (their `intersections` block).
 nlohmann::json to_json(const IntersectionGuard& guard);
 
+//! \brief Every intersecting pair of faces (a < b, sorted), degenerate faces left out (the rule of
+//!   find_self_intersections); `threads` > 1 tests the candidate pairs on threads.
+std::vector<std::array<int, 2>> intersecting_face_pairs(const SurfaceMesh& mesh, int threads = 1);
+
+//! \brief restore_intersecting() with the input's pairs known (intersecting_face_pairs of the mesh
+//!   with the points `before`), e.g. found on another thread while the step ran.
+IntersectionGuard restore_intersecting(SurfaceMesh& mesh, const std::vector<Vec3>& before,
+                                       const std::vector<std::array<int, 2>>& input_pairs, int threads = 1);
+
 //! \brief Puts back to `before` the vertices of every pair of faces of `mesh` that intersect now and
 //!   did not with the points `before` (see the file comment).
 //! \pre `mesh` has the faces it had with `before` as its points
 IntersectionGuard restore_intersecting(SurfaceMesh& mesh, const std::vector<Vec3>& before, int threads = 1);
 
 //! \brief decimate(), undone where it made faces intersect (see the file comment); `result` is
-//!   the last run's.
+//!   the last run's. With `threads` > 1 the input's pairs are found on a thread of their own while
+//!   the first decimation runs.
 IntersectionGuard decimate_without_intersections(SurfaceMesh& mesh, const DecimateParams& params,
                                                  DecimateResult& result, int threads = 1, int max_rounds = 6,
                                                  Progress progress = {});

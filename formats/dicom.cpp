@@ -49,6 +49,7 @@
 #include <vector>
 
 #include "formats/dicom_check_detail.h"
+#include "formats/text_detail.h"
 #include "libcore/errors.h"
 #include "libcore/io/log.h"
 #include "libcore/volume/dense_block.h"
@@ -134,11 +135,6 @@ std::string trimmed(std::string_view s) {
   while (!s.empty() && is_pad(s.front())) s.remove_prefix(1);
   while (!s.empty() && is_pad(s.back())) s.remove_suffix(1);
   return std::string(s);
-}
-
-std::string lowercase(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
 }
 
 double dot(const Vec& a, const Vec& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
@@ -857,7 +853,8 @@ std::uint64_t expected_pixel_bytes(const Header& h, unsigned bits_allocated) {
   return bits_allocated == 1 ? (pixels + 7) / 8 : pixels * ((bits_allocated + 7) / 8);
 }
 
-//! GDCM pads short pixel data with zeros; a raw value must fit in the file and hold every frame.
+//! GDCM pads short pixel data with zeros and allocates the declared length before reading it (4 GB
+//! for a 1 KB file): a raw value must hold every frame and end within the file.
 void check_not_truncated(const Header& h) {
   if (h.is_encapsulated || h.is_deflated || h.pixel_value_offset < 0 || h.pixel_length == 0xffffffffu) return;
   const std::uint64_t expected = expected_pixel_bytes(h, h.bits_allocated);
@@ -869,6 +866,10 @@ void check_not_truncated(const Header& h) {
                                " bytes for " + std::to_string(h.columns) + "x" + std::to_string(h.rows) + "x" +
                                std::to_string(h.frame_count) + " pixels of " + std::to_string(h.bits_allocated) + " bits",
                            {h.path});
+  if (h.pixel_length > in_file)
+    throw core::InputError("truncated pixel data (7FE0,0010): the element declares " + std::to_string(h.pixel_length) +
+                               " bytes, the file holds " + std::to_string(in_file) + " of them",
+                           core::Location::at_byte(h.path, h.pixel_value_offset));
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -1176,9 +1177,9 @@ void report(const Layout& layout, bool is_strict) {
 std::optional<fs::path> resolve_component(const fs::path& folder, const std::string& name) {
   std::error_code error;
   if (fs::exists(folder / name, error)) return folder / name;
-  const std::string wanted = lowercase(name);
+  const std::string wanted = detail::lowercase(name);
   for (fs::directory_iterator it(folder, error), end; !error && it != end; it.increment(error))
-    if (lowercase(it->path().filename().string()) == wanted) return it->path();
+    if (detail::lowercase(it->path().filename().string()) == wanted) return it->path();
   return std::nullopt;
 }
 
@@ -1227,7 +1228,7 @@ void collect_input(const std::string& input, std::vector<std::string>& files, st
     files.insert(files.end(), found.begin(), found.end());
     return;
   }
-  const std::string name = lowercase(fs::path(input).filename().string());
+  const std::string name = detail::lowercase(fs::path(input).filename().string());
   const bool might_be_dicomdir = name == "dicomdir" || name.find("dicomdir") != std::string::npos;
   if (might_be_dicomdir && collect_dicomdir(input, files, skipped)) return;
   files.push_back(input);

@@ -5,6 +5,13 @@
 #include <fstream>
 #include <string>
 
+#include <zlib.h>
+
+#include <algorithm>
+#include <memory>
+#include <new>
+#include <string_view>
+
 #include "formats/dicom_check_detail.h"
 #include "libcore/errors.h"
 
@@ -12,6 +19,9 @@ namespace formats::detail {
 namespace {
 
 constexpr std::uint64_t undefined_length = 0xffffffffu;
+// GDCM holds a whole deflated data set in memory once inflated: a few kilobytes of a deflate bomb
+// must not become gigabytes.
+constexpr std::uint64_t largest_inflated_data_set = std::uint64_t{1} << 30;
 constexpr int deepest_nesting = 32;
 
 struct Encoding {
@@ -62,9 +72,132 @@ struct Misfit {
   std::string what;
 };
 
+//! The bytes the walk reads: the file's, or its deflated data set's once inflated.
+class Source {
+ public:
+  virtual ~Source() = default;
+  //! Copies bytes [at, at + n) to `to`. \throw Misfit when they cannot be read
+  virtual void read(std::uint64_t at, unsigned char* to, std::size_t n) = 0;
+};
+
+//! The file, read a block at a time: the walk reads a few bytes per element, and a seek and read
+//! of the stream for each would be two system calls.
+class FileSource final : public Source {
+ public:
+  explicit FileSource(std::ifstream& in) : in_(in) {}
+  void read(std::uint64_t at, unsigned char* to, std::size_t n) override {
+    if (at < base_ || at + n > base_ + block_.size()) {
+      in_.clear();
+      in_.seekg(static_cast<std::streamoff>(at));
+      block_.resize(std::max<std::size_t>(n, block_size));
+      in_.read(block_.data(), static_cast<std::streamsize>(block_.size()));
+      block_.resize(static_cast<std::size_t>(std::max<std::streamsize>(0, in_.gcount())));
+      base_ = at;
+      if (block_.size() < n) throw Misfit{at, "cannot read the file here"};
+    }
+    std::memcpy(to, block_.data() + (at - base_), n);
+  }
+
+ private:
+  static constexpr std::size_t block_size = std::size_t{1} << 14;
+  std::ifstream& in_;
+  std::string block_;
+  std::uint64_t base_ = 0;
+};
+
+//! A deflated data set (PS3.5 A.5: raw deflate after the file meta group), inflated as the walk
+//! goes: only a window behind the read position is kept, so a value is skipped without being held.
+class InflatedSource final : public Source {
+ public:
+  InflatedSource(std::ifstream& in, std::uint64_t at) : in_(in), next_in_(at) {
+    if (inflateInit2(&z_, -MAX_WBITS) != Z_OK) throw std::bad_alloc();
+  }
+  ~InflatedSource() override { inflateEnd(&z_); }
+  InflatedSource(const InflatedSource&) = delete;
+  InflatedSource& operator=(const InflatedSource&) = delete;
+
+  void read(std::uint64_t at, unsigned char* to, std::size_t n) override {
+    if (at < base_) throw Misfit{at, "cannot read the inflated data set here"};  // the walk never goes back this far
+    while (base_ + window_.size() < at + n) {
+      // Nothing before `at` minus a header's length is read again: drop it.
+      const std::uint64_t keep_from = at > lookback ? at - lookback : 0;
+      if (keep_from > base_) {
+        const std::size_t drop = static_cast<std::size_t>(std::min<std::uint64_t>(keep_from - base_, window_.size()));
+        window_.erase(0, drop);
+        base_ += drop;
+      }
+      if (!inflate_more()) throw Misfit{at, "the deflated data set ends here"};
+    }
+    std::memcpy(to, window_.data() + (at - base_), n);
+  }
+
+  //! Inflates to the end; returns the data set's inflated size.
+  //! \throw Misfit when it is larger than `most`
+  std::uint64_t inflate_all(std::uint64_t most) {
+    while (inflate_more()) {
+      if (base_ + window_.size() > most)
+        throw Misfit{base_, "the deflated data set inflates past " + std::to_string(most >> 20) + " MiB"};
+      base_ += window_.size();
+      window_.clear();
+    }
+    return base_ + window_.size();
+  }
+
+ private:
+  static constexpr std::uint64_t lookback = 64;
+  static constexpr std::size_t chunk = std::size_t{1} << 16;
+
+  // Appends up to a chunk of inflated bytes; false at the stream's end (or the file's, as GDCM's
+  // inflating stream also stops there). \throw Misfit when the deflate stream is corrupt
+  bool inflate_more() {
+    if (is_done_) return false;
+    const std::size_t old = window_.size();
+    window_.resize(old + chunk);
+    z_.next_out = reinterpret_cast<Bytef*>(window_.data() + old);
+    z_.avail_out = static_cast<uInt>(chunk);
+    while (z_.avail_out > 0 && !is_done_) {
+      if (z_.avail_in == 0) {
+        in_.clear();
+        in_.seekg(static_cast<std::streamoff>(next_in_));
+        in_.read(input_.data(), static_cast<std::streamsize>(input_.size()));
+        const auto got = static_cast<std::size_t>(std::max<std::streamsize>(0, in_.gcount()));
+        if (got == 0) {
+          is_done_ = true;
+          break;
+        }
+        next_in_ += got;
+        z_.next_in = reinterpret_cast<Bytef*>(input_.data());
+        z_.avail_in = static_cast<uInt>(got);
+      }
+      const int status = inflate(&z_, Z_NO_FLUSH);
+      if (status == Z_STREAM_END)
+        is_done_ = true;
+      else if (status != Z_OK && status != Z_BUF_ERROR)
+        throw Misfit{base_ + window_.size() - z_.avail_out, "the deflated data set is corrupt"};
+    }
+    window_.resize(window_.size() - z_.avail_out);
+    return window_.size() > old;
+  }
+
+  std::ifstream& in_;
+  std::uint64_t next_in_;  // file offset of the next compressed byte to read
+  std::array<char, 1 << 14> input_{};
+  z_stream z_{};
+  std::string window_;      // inflated bytes from base_ on
+  std::uint64_t base_ = 0;  // inflated offset of window_[0]
+  bool is_done_ = false;
+};
+
 class Walker {
  public:
-  Walker(std::ifstream& in, std::uint64_t size, Encoding encoding) : in_(in), size_(size), enc_(encoding) {}
+  //! `is_cut_pixel_data_ok`: a top-level PixelData longer than the data set is left to the reader's
+  //! truncation message (files); a deflated data set has no such check after this one.
+  Walker(Source& in, std::uint64_t size, Encoding encoding, bool is_cut_pixel_data_ok = true)
+      : in_(in),
+        size_(size),
+        enc_(encoding),
+        is_cut_pixel_data_ok_(is_cut_pixel_data_ok),
+        whole_(is_cut_pixel_data_ok ? "file" : "inflated data set") {}
 
   // The data set from `at` to `end` (the file's or a defined-length item's end); in an item of
   // undefined length, up to and past its delimiter. Returns where it stopped.
@@ -90,15 +223,15 @@ class Walker {
       }
       if (h.length > end - value) {
         // Cut pixel data: the reader's own check says how much of the frames is missing.
-        if (is_pixel_data && depth == 0 && end == size_) return size_;
+        if (is_pixel_data && depth == 0 && end == size_ && is_cut_pixel_data_ok_) return size_;
         throw Misfit{at, "element " + tag_text(h.tag) + " declares " + std::to_string(h.length) + " bytes, " +
-                             std::to_string(end - value) + " are left in the " + (end == size_ ? "file" : "item")};
+                             std::to_string(end - value) + " are left in the " + (end == size_ ? whole_ : "item")};
       }
       if (h.is_sequence() || (!enc_.is_explicit && h.length >= 8 && starts_with_item(value)))
         sequence(value, value + h.length, depth + 1, /*is_undefined=*/false, /*is_fragments=*/false);
       at = value + h.length;
     }
-    if (until_delimiter) throw Misfit{at, "the file ends inside an item of undefined length"};
+    if (until_delimiter) throw Misfit{at, "the " + std::string(whole_) + " ends inside an item of undefined length"};
     return at;
   }
 
@@ -107,7 +240,8 @@ class Walker {
   std::uint64_t sequence(std::uint64_t at, std::uint64_t end, int depth, bool is_undefined, bool is_fragments) {
     for (;;) {
       if (at >= end) {
-        if (is_undefined) throw Misfit{at, "the file ends inside a sequence of undefined length"};
+        if (is_undefined)
+          throw Misfit{at, "the " + std::string(whole_) + " ends inside a sequence of undefined length"};
         return at;
       }
       const Header h = header(at, end);
@@ -121,7 +255,7 @@ class Walker {
       }
       if (h.length > end - value)
         throw Misfit{at, "an item declares " + std::to_string(h.length) + " bytes, " + std::to_string(end - value) +
-                             " are left in the " + (end == size_ ? "file" : "sequence")};
+                             " are left in the " + (end == size_ ? whole_ : "sequence")};
       if (!is_fragments) data_set(value, value + h.length, depth, /*until_delimiter=*/false);
       at = value + h.length;
     }
@@ -129,7 +263,7 @@ class Walker {
 
   Header header(std::uint64_t at, std::uint64_t end) {
     if (end - at < 8)
-      throw Misfit{at, "the " + std::string(end == size_ ? "file" : "item") + " ends inside an element's header"};
+      throw Misfit{at, "the " + std::string(end == size_ ? whole_ : "item") + " ends inside an element's header"};
     std::array<unsigned char, 12> b{};
     read(at, b.data(), 8);
     Header h;
@@ -145,7 +279,7 @@ class Walker {
       h.length = u16(b.data() + 6);
       return h;
     }
-    if (end - at < 12) throw Misfit{at, "the file ends inside an element's header"};
+    if (end - at < 12) throw Misfit{at, "the " + std::string(whole_) + " ends inside an element's header"};
     read(at + 8, b.data() + 8, 4);
     h.length = u32(b.data() + 8);
     h.size = 12;
@@ -158,21 +292,18 @@ class Walker {
     return u16(b) == 0xfffe && u16(b + 2) == 0xe000;
   }
 
-  void read(std::uint64_t at, unsigned char* to, std::size_t n) {
-    in_.clear();
-    in_.seekg(static_cast<std::streamoff>(at));
-    in_.read(reinterpret_cast<char*>(to), static_cast<std::streamsize>(n));
-    if (in_.gcount() != static_cast<std::streamsize>(n)) throw Misfit{at, "cannot read the file here"};
-  }
+  void read(std::uint64_t at, unsigned char* to, std::size_t n) { in_.read(at, to, n); }
 
   std::uint32_t u16(const unsigned char* p) const { return enc_.is_big ? (p[0] << 8 | p[1]) : (p[0] | p[1] << 8); }
   std::uint64_t u32(const unsigned char* p) const {
     return enc_.is_big ? (std::uint64_t{u16(p)} << 16 | u16(p + 2)) : (std::uint64_t{u16(p + 2)} << 16 | u16(p));
   }
 
-  std::ifstream& in_;
+  Source& in_;
   std::uint64_t size_;
   Encoding enc_;
+  bool is_cut_pixel_data_ok_;
+  const char* whole_;  // what the walk covers, in messages
 };
 
 // The file meta group (explicit VR little endian): where the data set starts and its transfer syntax.
@@ -220,6 +351,21 @@ Encoding guess_encoding(std::ifstream& in, std::uint64_t at, std::uint64_t size)
   return e;
 }
 
+// GDCM inflates a deflated data set as it parses it, trusting its element lengths as in any file:
+// the inflated bytes are walked the same way (explicit VR little endian), in two passes that hold
+// only a window of them: one for the inflated size, one for the elements.
+void check_deflated_data_set(std::ifstream& in, std::uint64_t at, const std::string& path) {
+  try {
+    const std::uint64_t size = InflatedSource(in, at).inflate_all(largest_inflated_data_set);
+    InflatedSource inflated(in, at);
+    Walker(inflated, size, Encoding{true, false}, /*is_cut_pixel_data_ok=*/false).data_set(0, size, 0, false);
+  } catch (const Misfit& misfit) {
+    throw core::InputError(
+        "corrupt DICOM file: " + misfit.what + " (byte " + std::to_string(misfit.at) + " of the inflated data set)",
+        core::Location::at_byte(path, static_cast<std::int64_t>(at)));
+  }
+}
+
 }  // namespace
 
 void check_dicom_structure(const std::string& path) {
@@ -234,21 +380,23 @@ void check_dicom_structure(const std::string& path) {
     if (size >= 132 && in.read(magic, 4) && std::memcmp(magic, "DICM", 4) == 0) at = 132;
     const std::uint64_t meta_at = at;
     at = meta_group(in, at, size, syntax);
-    if (at == size) throw Misfit{at, at > meta_at ? "the file ends after its file meta group" : "the file holds no data set"};
+    if (at == size)
+      throw Misfit{at, at > meta_at ? "the file ends after its file meta group" : "the file holds no data set"};
   } catch (const Misfit& misfit) {
     throw core::InputError("corrupt DICOM file: " + misfit.what,
                            core::Location::at_byte(path, static_cast<std::int64_t>(misfit.at)));
   }
-  if (syntax == "1.2.840.10008.1.2.1.99") return;  // deflated: GDCM inflates before parsing
+  if (syntax == "1.2.840.10008.1.2.1.99") return check_deflated_data_set(in, at, path);
   Encoding encoding = guess_encoding(in, at, size);
   if (!syntax.empty()) encoding = {syntax != "1.2.840.10008.1.2", syntax == "1.2.840.10008.1.2.2"};
+  FileSource file(in);
   try {
-    Walker(in, size, encoding).data_set(at, size, 0, false);
+    Walker(file, size, encoding).data_set(at, size, 0, false);
   } catch (const Misfit& misfit) {
     try {
       Encoding other = encoding;
       other.is_explicit = !other.is_explicit;
-      Walker(in, size, other).data_set(at, size, 0, false);
+      Walker(file, size, other).data_set(at, size, 0, false);
     } catch (const Misfit&) {
       throw core::InputError("corrupt DICOM file: " + misfit.what,
                              core::Location::at_byte(path, static_cast<std::int64_t>(misfit.at)));

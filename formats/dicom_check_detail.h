@@ -12,9 +12,10 @@ namespace formats::detail {
 //! of defined or undefined length, encapsulated pixel data fragments) and checks that each header
 //! and value lies within the file and within the item or sequence that holds it. A file without a
 //! file meta group (ACR-NEMA) is walked in the encoding its first element shows; a file that walks
-//! cleanly only in the other VR encoding (a writer's mistake GDCM tolerates) passes. Not checked:
-//! the inside of a deflated data set. A PixelData value longer than the file is left to the
-//! reader's own truncation message, which says how much is missing.
+//! cleanly only in the other VR encoding (a writer's mistake GDCM tolerates) passes. A deflated data
+//! set is inflated (at most 1 GiB, never held whole) and its elements walked the same way. A PixelData
+//! value longer than the file is left to the reader's own truncation message, which says how much
+//! is missing.
 //! \throw core::InputError naming `path` and the byte of the first element that does not fit.
 void check_dicom_structure(const std::string& path);
 

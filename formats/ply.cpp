@@ -138,8 +138,9 @@ class Input {
  public:
   static constexpr std::size_t chunk_size = std::size_t{1} << 20;
 
-  Input(std::istream& in, const std::string& name) : in_(in), name_(name), buffer_(chunk_size) {
+  Input(std::istream& in, const std::string& name) : in_(in), name_(name) {
     size_ = size_from_here(in_);
+    buffer_.resize(next_chunk());
   }
 
   const std::string& name() const { return name_; }
@@ -272,6 +273,14 @@ class Input {
     return static_cast<std::uint64_t>(end - start);
   }
 
+  // A chunk, or less when the stream is known to hold less: a small file costs no megabyte buffer
+  // (an allocation and page faults that dominate reading it).
+  std::size_t next_chunk() const {
+    if (!size_) return chunk_size;
+    const std::uint64_t unread = *size_ > base_ + end_ ? *size_ - (base_ + end_) : 0;
+    return static_cast<std::size_t>(std::min<std::uint64_t>(chunk_size, unread + 1));
+  }
+
   const char* peek_slow(std::size_t n) {
     while (available() < n)
       if (!fill(pos_, n - available())) return nullptr;
@@ -286,7 +295,8 @@ class Input {
     base_ += keep;
     pos_ -= keep;
     end_ -= keep;
-    if (buffer_.size() - end_ < std::max(more, chunk_size / 2)) buffer_.resize(end_ + std::max(more, chunk_size));
+    const std::size_t chunk = next_chunk();
+    if (buffer_.size() - end_ < std::max(more, chunk / 2)) buffer_.resize(end_ + std::max(more, chunk));
     in_.read(buffer_.data() + end_, static_cast<std::streamsize>(buffer_.size() - end_));
     const auto got = static_cast<std::size_t>(in_.gcount());
     end_ += got;

@@ -117,7 +117,8 @@ enum class RealStatus { ok, not_a_number, not_finite };
 //! text are valid until the next line is read.
 class TextReader {
  public:
-  TextReader(ByteSource& source, std::string name) : source_(source), buffer_(kBlock), name_(std::move(name)) {
+  TextReader(ByteSource& source, std::string name)
+      : source_(source), buffer_(first_block(source)), name_(std::move(name)) {
     pos_ = end_ = field_ = line_end_ = buffer_.data();
   }
 
@@ -220,6 +221,13 @@ class TextReader {
 
  private:
   static constexpr std::size_t kBlock = std::size_t{1} << 20;
+
+  //! A block, or the whole file plus one byte when it is smaller: a small file costs no zero-filled
+  //! megabyte.
+  static std::size_t first_block(const ByteSource& source) {
+    const std::int64_t left = source.remaining();
+    return left >= 0 && static_cast<std::uint64_t>(left) < kBlock ? static_cast<std::size_t>(left) + 1 : kBlock;
+  }
 
   //! Moves the unread tail to the front and reads more after it (the buffer grows for a line longer
   //! than itself); marks the source done when it has no more.

@@ -105,12 +105,14 @@ std::string system_error(int error) {
 Input read_all(std::istream& in, const std::string& name) {
   Input input;
   std::string& data = input.stream_text;
-  constexpr std::size_t chunk = std::size_t{1} << 20;
+  // Chunks grow from 4 KB to 1 MB: a small stream costs no zero-filled megabyte.
+  std::size_t chunk = std::size_t{1} << 12;
   while (in) {
     const std::size_t old = data.size();
     data.resize(old + chunk);
     in.read(&data[old], static_cast<std::streamsize>(chunk));
     data.resize(old + static_cast<std::size_t>(in.gcount()));
+    chunk = std::min(2 * chunk, std::size_t{1} << 20);
   }
   if (in.bad()) throw core::InputError("cannot read the input", core::Location{name, -1, -1});
   return input;

@@ -12,7 +12,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     options.max_voxels = fuzz::max_voxels;
     for (const auto& series : scan.series) {
       try {
-        formats::read_dicom_series(scan, series.index, options);
+        formats::read_dicom_volume(scan, series.index, options);
       } catch (const core::Error&) {
       }
     }

@@ -1,4 +1,4 @@
-// metaimage volumes through formats::read_metaimage: the input's files
+// metaimage volumes through formats::read_metaimage_volume (what the tools read): the input's files
 // (fuzz_support.h) go into the sandbox folder, the first one is the header (a
 // plain input is one .mha file), the others are data files it may name. Paths
 // in headers that lead out of the sandbox reach only files the fuzzer cannot
@@ -11,6 +11,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   formats::VolumeReadOptions options;
   options.max_voxels = fuzz::max_voxels;
   options.frame = size > 0 ? data[size - 1] % 3 - 1 : -1;  // -1 (one frame), 0 or 1
-  fuzz::expect_read_or_refusal([&] { formats::read_metaimage(path, options); });
+  fuzz::expect_read_or_refusal([&] { formats::read_metaimage_volume(path, options); });
   return 0;
 }

@@ -1,11 +1,12 @@
 #include "tests/fuzz/fuzz_support.h"
 
 #include <dirent.h>
+#include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <stdexcept>
 
 namespace fuzz {
@@ -13,8 +14,10 @@ namespace fuzz {
 const std::string& sandbox() {
   // Never destroyed: the exit handler that removes the folder runs after static destructors.
   static const std::string* const folder = [] {
+    // TMPDIR, else /dev/shm (memory: files cost no disk journal), else /tmp.
     const char* tmp = std::getenv("TMPDIR");
-    auto* pattern = new std::string(std::string(tmp && *tmp ? tmp : "/tmp") + "/medmesh-fuzz.XXXXXX");
+    const std::string base = tmp && *tmp ? tmp : access("/dev/shm", W_OK | X_OK) == 0 ? "/dev/shm" : "/tmp";
+    auto* pattern = new std::string(base + "/medmesh-fuzz.XXXXXX");
     if (!mkdtemp(pattern->data())) throw std::runtime_error("cannot make the fuzz sandbox " + *pattern);
     std::atexit([] {
       clear_sandbox();
@@ -27,9 +30,17 @@ const std::string& sandbox() {
 
 std::string write_file(const std::string& name, std::string_view bytes) {
   const std::string path = sandbox() + "/" + name;
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  if (!out) throw std::runtime_error("cannot write " + path);
+  const int fd = open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0600);
+  if (fd < 0) throw std::runtime_error("cannot write " + path);
+  for (std::size_t at = 0; at < bytes.size();) {
+    const ssize_t wrote = write(fd, bytes.data() + at, bytes.size() - at);
+    if (wrote <= 0) {
+      close(fd);
+      throw std::runtime_error("cannot write " + path);
+    }
+    at += static_cast<std::size_t>(wrote);
+  }
+  close(fd);
   return path;
 }
 
@@ -78,10 +89,27 @@ std::vector<InputFile> split_files(std::string_view input, const std::string& de
   return files;
 }
 
+namespace {
+// The files the last input left in the sandbox (the readers make none of their own).
+std::vector<std::string>& files_in_sandbox() {
+  static auto* const names = new std::vector<std::string>;
+  return *names;
+}
+}  // namespace
+
 std::string write_files(std::string_view input, const std::string& default_name) {
-  clear_sandbox();
+  // The sandbox is reused: a file of the last input that this one also has is rewritten in place,
+  // the others are removed (creating and removing files costs more than most inputs' parsing).
   const std::vector<InputFile> files = split_files(input, default_name);
-  for (auto it = files.rbegin(); it != files.rend(); ++it) write_file(it->name, it->bytes);  // first one wins
+  std::vector<std::string> written;
+  for (const InputFile& file : files) {
+    if (std::find(written.begin(), written.end(), file.name) != written.end()) continue;  // first one wins
+    write_file(file.name, file.bytes);
+    written.push_back(file.name);
+  }
+  for (const std::string& name : files_in_sandbox())
+    if (std::find(written.begin(), written.end(), name) == written.end()) unlink((sandbox() + "/" + name).c_str());
+  files_in_sandbox() = std::move(written);
   return sandbox() + "/" + files.front().name;
 }
 
@@ -98,6 +126,7 @@ void clear_sandbox() {
     if (name != "." && name != "..") unlink((sandbox() + "/" + name).c_str());
   }
   closedir(folder);
+  files_in_sandbox().clear();
 }
 
 }  // namespace fuzz

@@ -16,9 +16,9 @@
 
 namespace fuzz {
 
-//! A folder of this process' own (under TMPDIR, else /tmp), made on first use
-//! and emptied between inputs by write_file's callers. Detached headers name
-//! their data files relative to it.
+//! A folder of this process' own (under TMPDIR, else /dev/shm, else /tmp),
+//! made on first use and removed at exit. Detached headers name their data
+//! files relative to it.
 const std::string& sandbox();
 
 //! Writes `bytes` to sandbox()/name (replacing it) and returns its path.
@@ -38,8 +38,9 @@ struct InputFile {
 };
 std::vector<InputFile> split_files(std::string_view input, const std::string& default_name);
 
-//! Clears the sandbox, writes every file of `input` (split_files) into it and
-//! returns the path of the first one.
+//! Writes every file of `input` (split_files) into the sandbox, removes the
+//! files an earlier input left there that this one does not have, and returns
+//! the path of the first one.
 std::string write_files(std::string_view input, const std::string& default_name);
 
 //! The input as text.

@@ -984,6 +984,27 @@ TEST(DicomBadInput, TruncatedPixelData) {
   expect_no_phi(e.message(), "error");
 }
 
+// A raw PixelData that declares 4 GB but is followed by all of its frames: GDCM would allocate and
+// zero-fill the declared length before reading (fuzz finding 9). The declared length is checked
+// against the file, not only the bytes the frames need.
+TEST(DicomBadInput, PixelDataDeclaringMoreThanTheFileHolds) {
+  test::TempDir dir;
+  Series s;
+  const std::vector<std::string> files = write_series(dir.path(), s);
+  std::string bytes = test::read_file(files[2]);
+  const std::size_t tag = bytes.rfind(std::string("\xe0\x7f\x10\x00OW\0\0", 8));
+  ASSERT_NE(tag, std::string::npos);
+  const std::string lie = "\x80\xff\xff\xff";  // 0xffffff80 bytes, the fuzzer's value
+  bytes.replace(tag + 8, 4, lie);
+  test::write_file(files[2], bytes);
+  const formats::DicomScan scan = formats::scan_dicom({dir.path()});
+  ASSERT_EQ(scan.series.size(), 1u);
+  const core::InputError e = input_error([&] { formats::read_dicom_series(scan, 1, {}); });
+  EXPECT_EQ(e.where().path, files[2]);
+  EXPECT_EQ(e.where().byte, static_cast<std::int64_t>(tag + 12));
+  EXPECT_NE(std::string(e.what()).find("declares 4294967168 bytes"), std::string::npos) << e.what();
+}
+
 // Debian's GDCM asserts (SIGABRT) on a file cut inside an element, and allocates and zero-fills
 // whatever length an element declares: every element is checked against the file first. A series
 // file cut anywhere is an error naming it (the pixel data's own message once the cut reaches it).

@@ -1,5 +1,8 @@
 #include "formats/abaqus.h"
 
+#include <algorithm>
+#include <vector>
+
 #include "formats/deck_text_detail.h"
 #include "libcore/errors.h"
 
@@ -29,31 +32,50 @@ void write_header(DeckText& text, const core::fem::FeModel& model, const TetWrit
   }
 }
 
-void write_nodes(DeckText& text, const core::TetMesh& mesh, double scale) {
+// Pieces of the node and element lists, formatted side by side (write_pieces).
+constexpr std::size_t kNodesPerPiece = 8192;
+constexpr std::size_t kElementsPerPiece = 8192;
+
+void write_nodes(DeckText& text, const core::TetMesh& mesh, double scale, int threads) {
   text << "*NODE\n";
-  for (std::size_t i = 0; i < mesh.n_points(); ++i) {
-    const core::Vec3& p = mesh.points[i];
-    text.integer(static_cast<long long>(i + 1)) << ", ";
-    text.real_within(p.x * scale, kRealWidth) << ", ";
-    text.real_within(p.y * scale, kRealWidth) << ", ";
-    text.real_within(p.z * scale, kRealWidth) << '\n';
-  }
+  const std::size_t n = mesh.n_points();
+  detail::write_pieces(text, (n + kNodesPerPiece - 1) / kNodesPerPiece, threads, [&](std::size_t k, DeckText& piece) {
+    for (std::size_t i = k * kNodesPerPiece; i < std::min(n, (k + 1) * kNodesPerPiece); ++i) {
+      const core::Vec3& p = mesh.points[i];
+      piece.integer(static_cast<long long>(i + 1)) << ", ";
+      piece.real_within(p.x * scale, kRealWidth) << ", ";
+      piece.real_within(p.y * scale, kRealWidth) << ", ";
+      piece.real_within(p.z * scale, kRealWidth) << '\n';
+    }
+  });
 }
 
-void write_elements(DeckText& text, const core::fem::FeModel& model) {
+// The elements region by region (each under its *ELEMENT line), in pieces that never span regions.
+void write_elements(DeckText& text, const core::fem::FeModel& model, int threads) {
   const core::TetMesh& mesh = *model.mesh;
   const char* type = mesh.is_quadratic() ? "C3D10" : "C3D4";
-  for (const auto& r : model.regions) {
-    text << "*ELEMENT, TYPE=" << type << ", ELSET=" << r.element_set() << '\n';
-    for (std::size_t i = r.first; i < r.first + r.count; ++i) {
-      const auto t = static_cast<std::size_t>(model.elements[i]);
-      text.integer(static_cast<long long>(t + 1));
-      for (int v : mesh.tets[t]) text << ", ", text.integer(v + 1LL);
-      if (mesh.is_quadratic())
-        for (int v : mesh.midside[t]) text << ", ", text.integer(v + 1LL);
-      text << '\n';
-    }
+  struct Piece {
+    std::size_t region, begin, end;  // model.elements[begin, end)
+  };
+  std::vector<Piece> pieces;
+  for (std::size_t r = 0; r < model.regions.size(); ++r) {
+    const auto& region = model.regions[r];
+    for (std::size_t i = region.first; i < region.first + region.count; i += kElementsPerPiece)
+      pieces.push_back({r, i, std::min(i + kElementsPerPiece, region.first + region.count)});
   }
+  detail::write_pieces(text, pieces.size(), threads, [&](std::size_t k, DeckText& piece) {
+    const Piece& p = pieces[k];
+    if (p.begin == model.regions[p.region].first)
+      piece << "*ELEMENT, TYPE=" << type << ", ELSET=" << model.regions[p.region].element_set() << '\n';
+    for (std::size_t i = p.begin; i < p.end; ++i) {
+      const auto t = static_cast<std::size_t>(model.elements[i]);
+      piece.integer(static_cast<long long>(t + 1));
+      for (int v : mesh.tets[t]) piece << ", ", piece.integer(v + 1LL);
+      if (mesh.is_quadratic())
+        for (int v : mesh.midside[t]) piece << ", ", piece.integer(v + 1LL);
+      piece << '\n';
+    }
+  });
 }
 
 void write_node_set(DeckText& text, const std::string& name, const std::vector<std::int32_t>& nodes) {
@@ -98,14 +120,22 @@ void write_abaqus_deck(const core::TetMesh& mesh, const core::fem::FeModel* mode
   if (!model) throw core::OutputError("an Abaqus deck needs the mesh's FE model", {path});
   DeckText text(outputs.add(path).stream());
   write_header(text, *model, options);
-  write_nodes(text, mesh, core::fem::length_scale(options.units));
-  write_elements(text, *model);
-  for (const auto& r : model->regions) write_node_set(text, "N" + r.element_set(), core::fem::nodes_of(*model, r));
-  for (const auto* sets : {&model->boundaries, &model->interfaces})
-    for (const auto& set : *sets) {
-      write_node_set(text, "N" + set.name, core::fem::nodes_of(*model, set));
-      write_surface(text, set);
+  write_nodes(text, mesh, core::fem::length_scale(options.units), options.threads);
+  write_elements(text, *model, options.threads);
+  // Sets, one piece each: the regions' node sets, then each face set's nodes and surface.
+  const std::size_t n_regions = model->regions.size(), n_boundaries = model->boundaries.size();
+  const std::size_t n_sets = n_regions + n_boundaries + model->interfaces.size();
+  detail::write_pieces(text, n_sets, options.threads, [&](std::size_t k, DeckText& piece) {
+    if (k < n_regions) {
+      const auto& r = model->regions[k];
+      write_node_set(piece, "N" + r.element_set(), core::fem::nodes_of(*model, r));
+      return;
     }
+    const auto& set = k < n_regions + n_boundaries ? model->boundaries[k - n_regions]
+                                                   : model->interfaces[k - n_regions - n_boundaries];
+    write_node_set(piece, "N" + set.name, core::fem::nodes_of(*model, set));
+    write_surface(piece, set);
+  });
   write_materials(text, *model);
   text.flush();
   detail::warn_rounded(text.rounded(), "the 20 characters CalculiX reads", path, options.rounded_reals);

@@ -12,8 +12,10 @@
 #include <ostream>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "libcore/io/log.h"
+#include "libcore/util/parallel_tasks.h"
 
 namespace formats::detail {
 
@@ -34,7 +36,9 @@ int real_text_into(double value, int width, RealStyle style, char* out, bool& is
 
 class DeckText {
  public:
-  explicit DeckText(std::ostream& out) : out_(out) { buffer_.reserve(kBlock + 256); }
+  explicit DeckText(std::ostream& out) : out_(&out) { buffer_.reserve(kBlock + 256); }
+  //! A piece of a deck (write_pieces): text kept in memory until the deck takes it.
+  DeckText() = default;
   ~DeckText() { flush(); }
   DeckText(const DeckText&) = delete;
   DeckText& operator=(const DeckText&) = delete;
@@ -81,8 +85,10 @@ class DeckText {
     maybe_flush();
     return *this;
   }
-  //! Values real_within() could not write exactly.
+  //! Values real_within() could not write exactly, and those count_rounded() was told of.
   std::size_t rounded() const { return rounded_; }
+  //! Counts `n` more values that had to be rounded (a writer formatting its own fields).
+  void count_rounded(std::size_t n) { rounded_ += n; }
   //! As real(), with a decimal point always present ("1." rather than "1",
   //! "1.e-05"), for readers that take a number without one for an integer.
   DeckText& real_with_point(double value) {
@@ -100,19 +106,47 @@ class DeckText {
     return *this;
   }
   void flush() {
-    out_.write(buffer_.data(), static_cast<std::streamsize>(buffer_.size()));
+    if (!out_) return;
+    out_->write(buffer_.data(), static_cast<std::streamsize>(buffer_.size()));
     buffer_.clear();
+  }
+  //! Appends a piece's text (and its rounded values) and empties the piece.
+  void take(DeckText& piece) {
+    flush();
+    if (out_) {
+      out_->write(piece.buffer_.data(), static_cast<std::streamsize>(piece.buffer_.size()));
+    } else {
+      buffer_.append(piece.buffer_);
+    }
+    rounded_ += piece.rounded_;
+    piece.buffer_.clear();
+    piece.rounded_ = 0;
   }
 
  private:
   static constexpr std::size_t kBlock = std::size_t{1} << 20;
   void maybe_flush() {
-    if (buffer_.size() >= kBlock) flush();
+    if (out_ && buffer_.size() >= kBlock) flush();
   }
-  std::ostream& out_;
+  std::ostream* out_ = nullptr;
   std::string buffer_;
   std::size_t rounded_ = 0;
 };
+
+//! \brief Text made in `n` pieces side by side and appended to `text` in their order: piece i is
+//!   make(i, piece), `piece` a DeckText of its own. The bytes do not depend on `threads`; pieces
+//!   are made at most 2 * threads at a time, so memory holds those pieces, never the deck.
+//! \throw what make throws (the lowest piece's error, as for one thread)
+template <class Make>
+void write_pieces(DeckText& text, std::size_t n, int threads, Make&& make) {
+  const std::size_t window = 2 * core::parallel_task_workers(n, threads);
+  std::vector<DeckText> pieces(window);
+  for (std::size_t first = 0; first < n; first += window) {
+    const std::size_t count = std::min(window, n - first);
+    core::parallel_tasks(count, threads, [&](std::size_t i, std::size_t) { make(first + i, pieces[i]); });
+    for (std::size_t i = 0; i < count; ++i) text.take(pieces[i]);
+  }
+}
 
 //! Writes `count` integers from `next()` (each plus `offset`) as
 //! comma-separated lines of `per_line`.

@@ -32,12 +32,9 @@ core::TetMesh read_inp(const std::string& path, std::vector<CellField>*) { retur
 
 const std::vector<TetFormat>& tet_formats() {
   static const std::vector<TetFormat> table = {
-      {".ele", nullptr, read_tetgen_file, nullptr},
-      {".node", nullptr, read_tetgen_file, nullptr},
-      {".face", nullptr, read_tetgen_file, nullptr},
-      {".vtk", "# vtk", read_vtk_file, read_vtk},
-      {".vtu", "<", read_vtu_file, read_vtu},
-      {".inp", nullptr, read_inp, nullptr},
+      {".ele", nullptr, read_tetgen_file, nullptr},  {".node", nullptr, read_tetgen_file, nullptr},
+      {".face", nullptr, read_tetgen_file, nullptr}, {".vtk", "# vtk", read_vtk_file, read_vtk},
+      {".vtu", "<", read_vtu_file, read_vtu},        {".inp", nullptr, read_inp, nullptr},
   };
   return table;
 }
@@ -54,7 +51,8 @@ std::string extension_of(const std::string& path) {
   const auto dot = path.find_last_of('.');
   if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
   std::string ext = path.substr(dot);
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return ext;
 }
 
@@ -65,7 +63,7 @@ std::string tet_mesh_basename(const std::string& output) {
   return output;
 }
 
-core::TetMesh read_tet_mesh(const std::string& path, std::vector<CellField>* fields) {
+core::TetMesh read_tet_mesh(const std::string& path, std::vector<CellField>* fields, const TetReadOptions& options) {
   if (path == "-") {
     // The whole of stdin is read once, so that the format's magic bytes can be looked at first.
     std::ostringstream buffer;
@@ -81,10 +79,13 @@ core::TetMesh read_tet_mesh(const std::string& path, std::vector<CellField>* fie
     throw core::InputError("stdin is neither legacy VTK nor VTU (TetGen meshes must be read from files)", {"stdin"});
   }
   const std::string ext = extension_of(path);
+  TetgenReadOptions tetgen;
+  tetgen.with_faces = options.with_faces;
+  if (ext == ".ele" || ext == ".node" || ext == ".face") return read_tetgen_mesh(path, tetgen);
   for (const auto& format : tet_formats())
     if (ext == format.extension) return format.read_file(path, fields);
   // "X.1" is a TetGen basename: its extension is a number, or there is none.
-  if (is_file(path + ".ele") || is_file(path + ".node")) return read_tetgen_mesh(path);
+  if (is_file(path + ".ele") || is_file(path + ".node")) return read_tetgen_mesh(path, tetgen);
   if (!is_file(path)) throw core::InputError("no such file (nor " + path + ".ele)", {path});
   throw core::InputError("unknown tet mesh format '" + ext + "' (expected .ele/.node, .vtk, .vtu, .inp)", {path});
 }

@@ -16,9 +16,14 @@
 
 namespace formats {
 
+struct TetReadOptions {
+  bool with_faces = true;  //!< TetGen: read BASE.face (false when the caller computes its own faces)
+};
+
 //! \param fields when set, receives the per-tet cell arrays of VTK inputs (TetGen inputs give none)
 //! \throw core::InputError for an unknown extension, a missing file, or anything the format's reader rejects
-core::TetMesh read_tet_mesh(const std::string& path, std::vector<CellField>* fields = nullptr);
+core::TetMesh read_tet_mesh(const std::string& path, std::vector<CellField>* fields = nullptr,
+                            const TetReadOptions& options = {});
 
 //! \throw core::InputError for an unknown extension, a missing file, or anything the reader rejects
 core::SurfaceMesh read_surface(const std::string& path);

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <initializer_list>
 #include <system_error>
+#include <vector>
 
 #include "formats/deck_text_detail.h"
 #include "libcore/errors.h"
@@ -61,12 +62,10 @@ class CardWriter {
     for (std::size_t i = 0; i < n; ++i)
       if (!format(values[i], 16, fields_[i])) {
         if (fields_[i].size > 16) throw core::OutputError("a value does not fit 16 columns: " + fields_[i].view());
-        ++rounded_;
+        text_.count_rounded(1);
       }
     write_fields(std::string(name) + "*", n, 16, 4, "*");
   }
-
-  std::size_t rounded() const { return rounded_; }
 
  private:
   static constexpr std::size_t kMaxFields = 16;
@@ -121,7 +120,6 @@ class CardWriter {
 
   DeckText& text_;
   std::array<FieldText, kMaxFields> fields_;
-  std::size_t rounded_ = 0;
 };
 
 Value integer(long long v) { return {Field::integer, v, 0}; }
@@ -160,27 +158,47 @@ void write_nastran_deck(const core::TetMesh& mesh, const core::fem::FeModel* mod
   }
   text << "BEGIN BULK\n";
   const double scale = core::fem::length_scale(options.units);
-  for (std::size_t i = 0; i < mesh.n_points(); ++i) {
-    const core::Vec3& p = mesh.points[i];
-    cards.card("GRID",
-               {integer(static_cast<long long>(i) + 1), {}, real(p.x * scale), real(p.y * scale), real(p.z * scale)});
+  // Cards in pieces formatted side by side (detail::write_pieces), each with its own CardWriter.
+  constexpr std::size_t kPerPiece = 8192;
+  const std::size_t n_points = mesh.n_points();
+  detail::write_pieces(
+      text, (n_points + kPerPiece - 1) / kPerPiece, options.threads, [&](std::size_t k, DeckText& piece) {
+        CardWriter grids(piece);
+        for (std::size_t i = k * kPerPiece; i < std::min(n_points, (k + 1) * kPerPiece); ++i) {
+          const core::Vec3& p = mesh.points[i];
+          grids.card(
+              "GRID",
+              {integer(static_cast<long long>(i) + 1), {}, real(p.x * scale), real(p.y * scale), real(p.z * scale)});
+        }
+      });
+  // The elements region by region, each after its comment line, in pieces that never span regions.
+  struct Piece {
+    std::size_t region, begin, end;  // model->elements[begin, end)
+  };
+  std::vector<Piece> pieces;
+  for (std::size_t r = 0; r < model->regions.size(); ++r) {
+    const auto& region = model->regions[r];
+    for (std::size_t i = region.first; i < region.first + region.count; i += kPerPiece)
+      pieces.push_back({r, i, std::min(i + kPerPiece, region.first + region.count)});
   }
-  std::array<Value, 12> element;  // EID, PID, 4 corners, 6 midside nodes
-  for (std::size_t ri = 0; ri < model->regions.size(); ++ri) {
-    const auto& r = model->regions[ri];
-    text << "$ " << r.element_set() << '\n';
-    for (std::size_t i = r.first; i < r.first + r.count; ++i) {
+  detail::write_pieces(text, pieces.size(), options.threads, [&](std::size_t k, DeckText& piece) {
+    const Piece& p = pieces[k];
+    const auto& r = model->regions[p.region];
+    if (p.begin == r.first) piece << "$ " << r.element_set() << '\n';
+    CardWriter elements(piece);
+    std::array<Value, 12> element;  // EID, PID, 4 corners, 6 midside nodes
+    for (std::size_t i = p.begin; i < p.end; ++i) {
       const auto t = static_cast<std::size_t>(model->elements[i]);
-      const long long pid = model->has_element_materials() ? model->element_material[t] + 1LL : region_pid[ri];
+      const long long pid = model->has_element_materials() ? model->element_material[t] + 1LL : region_pid[p.region];
       std::size_t n = 0;
       element[n++] = integer(static_cast<long long>(t) + 1);
       element[n++] = integer(pid);
       for (int v : mesh.tets[t]) element[n++] = integer(v + 1LL);
       if (mesh.is_quadratic())
         for (int v : mesh.midside[t]) element[n++] = integer(v + 1LL);
-      cards.card("CTETRA", element.data(), n);
+      elements.card("CTETRA", element.data(), n);
     }
-  }
+  });
   auto material_card = [&cards](long long id, const core::fem::Material& m) {
     std::vector<Value> fields = {integer(id), real(m.youngs_modulus), {}, real(m.poisson_ratio)};
     if (m.density > 0) fields.push_back(real(m.density));
@@ -207,7 +225,7 @@ void write_nastran_deck(const core::TetMesh& mesh, const core::fem::FeModel* mod
   }
   text << "ENDDATA\n";
   text.flush();
-  detail::warn_rounded(cards.rounded(), "Nastran's 16 columns", path, options.rounded_reals);
+  detail::warn_rounded(text.rounded(), "Nastran's 16 columns", path, options.rounded_reals);
 }
 
 }  // namespace formats

@@ -27,6 +27,8 @@ struct TetWriteOptions {
   //! Decks (.inp, .bdf): reals that did not fit their field exactly and were rounded (a warning says
   //! so too) are added here, when given, for the caller's report.
   std::size_t* rounded_reals = nullptr;
+  //! Decks (.inp, .bdf): threads formatting the text's pieces; the bytes are the same for any count.
+  int threads = 1;
 };
 
 //! Writes `mesh` into `outputs` (the files it adds are committed by the

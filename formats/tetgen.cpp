@@ -925,7 +925,7 @@ void read_tetgen_face(std::istream& in, const std::string& name, int first_index
   parse_face_text(reader, first_index, mesh);
 }
 
-core::TetMesh read_tetgen_mesh(const std::string& path) {
+core::TetMesh read_tetgen_mesh(const std::string& path, const TetgenReadOptions& options) {
   const std::string base = strip_suffix(path, {".node", ".ele", ".face"});
   // Both required files are opened before parsing so that a missing .ele is reported at once.
   FileSource node_source, ele_source;
@@ -945,7 +945,7 @@ core::TetMesh read_tetgen_mesh(const std::string& path) {
     parse_ele_text(reader, first_index, mesh);
   }
   FileSource face_source;
-  if (face_source.open(base + ".face", ".face file", /*is_optional=*/true)) {
+  if (options.with_faces && face_source.open(base + ".face", ".face file", /*is_optional=*/true)) {
     TextReader reader(face_source, base + ".face");
     parse_face_text(reader, first_index, mesh);
   }

@@ -24,13 +24,18 @@ struct TetgenWriteOptions {
   int first_index = 1;     //!< index base of the written files, 0 or 1
 };
 
+struct TetgenReadOptions {
+  bool with_faces = true;  //!< read BASE.face when it exists (a solver deck computes its own faces)
+};
+
 //! \brief Reads a TetGen mesh: BASE.node and BASE.ele, and BASE.face when that file exists.
 //! \param path "X.1" or any of "X.1.node", "X.1.ele", "X.1.face"
 //! \return points, point attributes and markers, tets (0-based; the edge nodes of 10-node tets in
-//!   TetMesh::midside, converted from TetGen's -o2 order to VTK's), tet attributes (attribute 0 is the region with -A), faces and face markers
+//!   TetMesh::midside, converted from TetGen's -o2 order to VTK's), tet attributes (attribute 0 is the region with -A),
+//!   faces and face markers
 //! \throw core::InputError naming the missing file when .node or .ele cannot be opened
 //! \throw core::ParseError with file and line for malformed content (see the file comment)
-core::TetMesh read_tetgen_mesh(const std::string& path);
+core::TetMesh read_tetgen_mesh(const std::string& path, const TetgenReadOptions& options = {});
 
 //! \brief Reads a .node stream into mesh.points, point_attributes and point_marker.
 //! \param name the file name used in error messages

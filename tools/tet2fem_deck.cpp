@@ -4,6 +4,8 @@
 
 #include "tools/tet2fem_deck.h"
 
+#include <malloc.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
@@ -179,6 +181,11 @@ core::cli::Spec spec() {
 }
 
 void run(const core::cli::Args& args, core::cli::Report& report, ImageStepFactory image_step) {
+  // Blocks of 1 MiB and more are mapped for each allocation and unmapped when freed, so that the
+  // memory of the reader's and the face passes' temporaries goes back to the system at once
+  // (glibc's threshold grows to 32 MiB after the first large free, and the heap below it stays
+  // resident).
+  mallopt(M_MMAP_THRESHOLD, 1 << 20);
   const std::string& output = args.output();
   const formats::TetWriter* writer = formats::find_tet_writer(output);
   if (!writer || output == "-")
@@ -189,7 +196,10 @@ void run(const core::cli::Args& args, core::cli::Report& report, ImageStepFactor
   const std::unique_ptr<ImageStep> image = image_step(args);
   nlohmann::json timing;
   auto start = std::chrono::steady_clock::now();
-  core::TetMesh mesh = formats::read_tet_mesh(args.input());
+  // A deck's surfaces come from the model's own face pass: a TetGen mesh's .face is not read.
+  formats::TetReadOptions read;
+  read.with_faces = !writer->needs_model;
+  core::TetMesh mesh = formats::read_tet_mesh(args.input(), nullptr, read);
   if (mesh.tets.empty()) throw core::InputError("mesh has no tetrahedra", {args.input()});
   timing["read"] = core::seconds_since(start);
   start = std::chrono::steady_clock::now();
@@ -209,6 +219,7 @@ void run(const core::cli::Args& args, core::cli::Report& report, ImageStepFactor
     mesh.face_marker = {};
   }
   start = std::chrono::steady_clock::now();
+  spec.threads = args.threads();
   const core::fem::FeModel model = core::fem::build_fe_model(mesh, spec);
   timing["model"] = core::seconds_since(start);
   if (!model.has_materials())
@@ -232,6 +243,7 @@ void run(const core::cli::Args& args, core::cli::Report& report, ImageStepFactor
   options.msh_version = args.get<std::string>("msh-version");
   std::size_t rounded_reals = 0;
   options.rounded_reals = &rounded_reals;
+  options.threads = args.threads();
   core::io::OutputSet outputs;
   const auto written = formats::write_tet_mesh(model, output, outputs, options);
   outputs.commit_all();

@@ -1,6 +1,7 @@
 #include "libcore/fem/fe_model.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cctype>
 #include <climits>
 #include <cmath>
@@ -9,6 +10,8 @@
 #include <set>
 
 #include "libcore/errors.h"
+#include "libcore/util/parallel_for.h"
+#include "libcore/util/parallel_tasks.h"
 
 namespace core::fem {
 namespace {
@@ -73,19 +76,28 @@ std::string material_name(const std::string& wanted) {
   return std::isalpha(static_cast<unsigned char>(name[0])) ? name : "M" + name;
 }
 
+// Labels in a range this small are counted in an array; others (sparse, huge) in a map.
+constexpr long long kDenseLabels = 1 << 16;
+
 void assign_regions(const TetMesh& mesh, const ModelSpec& spec, FeModel& model) {
-  // element_region holds the labels until they are known; tets of one label come in runs, so the
-  // maps are visited once per run.
-  model.element_region.resize(mesh.n_tets());
-  std::map<int, std::size_t> counts;
-  for (std::size_t t = 0; t < mesh.n_tets();) {
+  // element_region holds the labels until their regions are known.
+  const std::size_t n_tets = mesh.n_tets();
+  model.element_region.resize(n_tets);
+  int low = 0, high = 0;
+  for (std::size_t t = 0; t < n_tets; ++t) {
     const int label = region_label(mesh, t);
-    std::size_t end = t + 1;
-    while (end < mesh.n_tets() && region_label(mesh, end) == label) ++end;
-    std::fill(model.element_region.begin() + static_cast<std::ptrdiff_t>(t),
-              model.element_region.begin() + static_cast<std::ptrdiff_t>(end), label);
-    counts[label] += end - t;
-    t = end;
+    model.element_region[t] = label;
+    if (t == 0 || label < low) low = label;
+    if (t == 0 || label > high) high = label;
+  }
+  std::map<int, std::size_t> counts;
+  if (n_tets > 0 && static_cast<long long>(high) - low < kDenseLabels) {
+    std::vector<std::size_t> dense(static_cast<std::size_t>(static_cast<long long>(high) - low + 1), 0);
+    for (const int label : model.element_region) ++dense[static_cast<std::size_t>(label - low)];
+    for (std::size_t i = 0; i < dense.size(); ++i)
+      if (dense[i] > 0) counts[static_cast<int>(low + static_cast<long long>(i))] = dense[i];
+  } else {
+    for (const int label : model.element_region) ++counts[label];
   }
   std::set<std::string> taken;
   std::map<int, int> index_of;
@@ -107,11 +119,11 @@ void assign_regions(const TetMesh& mesh, const ModelSpec& spec, FeModel& model) 
     model.regions.push_back(r);
   }
   // Counting sort by region: elements stay ascending within each region.
-  model.elements.resize(mesh.n_tets());
+  model.elements.resize(n_tets);
   std::vector<std::size_t> next(model.regions.size());
   for (std::size_t i = 0; i < model.regions.size(); ++i) next[i] = model.regions[i].first;
   int last_label = 0, r = -1;
-  for (std::size_t t = 0; t < mesh.n_tets(); ++t) {
+  for (std::size_t t = 0; t < n_tets; ++t) {
     const int label = model.element_region[t];
     if (r < 0 || label != last_label) last_label = label, r = index_of[label];
     model.element_region[t] = r;
@@ -158,8 +170,8 @@ void assign_materials(const TetMesh& mesh, const ModelSpec& spec, FeModel& model
   }
 }
 
-// Boundary pieces: faces joined through shared corners (a union-find over points). `parent` and
-// `piece_of` are per point, -1 outside any call.
+// Boundary pieces: faces joined through shared corners (a union-find over points); none when the
+// boundary is one piece. `parent` and `piece_of` are per point, -1 outside any call.
 std::vector<FaceSet> split_pieces(const TetMesh& mesh, const FaceSet& boundary, std::vector<std::int32_t>& parent,
                                   std::vector<std::int32_t>& piece_of) {
   auto find = [&parent](std::int32_t v) {
@@ -178,18 +190,28 @@ std::vector<FaceSet> split_pieces(const TetMesh& mesh, const FaceSet& boundary, 
       if (x != y) parent[std::max(x, y)] = std::min(x, y);
     }
   }
-  std::vector<FaceSet> pieces;
-  for (const FaceRef f : boundary.faces) {
+  // Each face's piece, numbered in order of first faces; pieces are then filled at their sizes.
+  std::vector<std::int32_t> piece_of_face(boundary.faces.size());
+  std::vector<std::size_t> sizes;
+  for (std::size_t i = 0; i < boundary.faces.size(); ++i) {
+    const FaceRef f = boundary.faces[i];
     const auto root = find(mesh.tets[f.element][kAbaqusTetFaces[f.face][0]]);
-    if (piece_of[root] < 0) {
-      piece_of[root] = static_cast<std::int32_t>(pieces.size());
-      pieces.push_back({"", boundary.region, -1, 0, {}});
-    }
-    FaceSet& piece = pieces[piece_of[root]];
-    piece.faces.push_back(f);
-    piece.area += face_area(mesh, f);
+    if (piece_of[root] < 0) piece_of[root] = static_cast<std::int32_t>(sizes.size()), sizes.push_back(0);
+    piece_of_face[i] = piece_of[root];
+    ++sizes[piece_of[root]];
   }
   for (const auto v : touched) parent[v] = piece_of[v] = -1;
+  if (sizes.size() < 2) return {};  // one piece: the boundary itself
+  std::vector<FaceSet> pieces(sizes.size());
+  for (std::size_t k = 0; k < sizes.size(); ++k) {
+    pieces[k].region = boundary.region;
+    pieces[k].faces.reserve(sizes[k]);
+  }
+  for (std::size_t i = 0; i < boundary.faces.size(); ++i) {
+    FaceSet& piece = pieces[piece_of_face[i]];
+    piece.faces.push_back(boundary.faces[i]);
+    piece.area += face_area(mesh, boundary.faces[i]);
+  }
   // Largest first; pieces are numbered in order of their first face, so ties
   // stay deterministic.
   std::stable_sort(pieces.begin(), pieces.end(), [](const FaceSet& x, const FaceSet& y) { return x.area > y.area; });
@@ -204,6 +226,7 @@ struct KeptFaces {
     std::int32_t other;    // the higher region
   };
   std::vector<Between> between;
+  std::size_t nonmanifold = 0;  // faces held by more than two tets
 };
 
 // Faces are matched by their smallest corner a. Each pass takes the faces whose a falls in a range
@@ -212,54 +235,109 @@ struct KeptFaces {
 // then at hand without a visit back to its tet. A bucket (about 16 faces) is sorted by (b, c);
 // equal neighbours are one face. Each tet's two passes (of its smallest and second smallest corner)
 // are noted in two bytes, so a pass skips the tets it has nothing from at the cost of a byte.
-void match_faces(const TetMesh& mesh, const FeModel& model, std::size_t max_entries, KeptFaces& kept,
-                 std::size_t& nonmanifold) {
-  const std::size_t n_points = mesh.n_points(), n_tets = mesh.n_tets();
-  // A tet's faces are the 3 that hold its smallest corner v0 (a = v0) and the one opposite (a = v1).
-  std::vector<std::uint32_t> per_point(n_points, 0);
-  for (const auto& t : mesh.tets) {
-    const SortedCorners s = sorted_corners(t);
-    per_point[s.v[0]] += 3;
-    ++per_point[s.v[1]];
+// Passes run side by side, `max_entries` shared among the threads; each keeps its own faces.
+class FaceMatcher {
+ public:
+  FaceMatcher(const TetMesh& mesh, const FeModel& model, std::size_t max_entries, int threads)
+      : mesh_(mesh), model_(model), threads_(threads) {
+    count_faces_per_point();
+    plan_passes(max_entries / static_cast<std::size_t>(std::max(1, threads)));
   }
-  // Passes: points [pass_start[k], pass_start[k + 1]), at least one point each, at most 255.
-  constexpr std::size_t kMaxPasses = 255;
-  max_entries = std::max({max_entries, std::size_t{1}, (n_tets * 4 + kMaxPasses - 1) / (kMaxPasses - 1)});
-  std::vector<std::size_t> pass_start{0};
-  std::vector<std::uint8_t> pass_of_point(n_points);
-  for (std::size_t p = 0, count = 0; p < n_points; ++p) {
-    if (p > pass_start.back() && count + per_point[p] > max_entries) pass_start.push_back(p), count = 0;
-    count += per_point[p];
-    pass_of_point[p] = static_cast<std::uint8_t>(pass_start.size() - 1);
+
+  //! Every pass's faces, in pass order.
+  std::vector<KeptFaces> run() {
+    const std::size_t n_passes = pass_start_.size() - 1;
+    std::vector<KeptFaces> kept(n_passes);
+    std::vector<Scratch> scratch(parallel_task_workers(n_passes, threads_));
+    parallel_tasks(n_passes, threads_,
+                   [&](std::size_t pass, std::size_t worker) { match_pass(pass, scratch[worker], kept[pass]); });
+    return kept;
   }
-  pass_start.push_back(n_points);
-  std::vector<std::array<std::uint8_t, 2>> pass_of_tet(n_tets);
-  for (std::size_t t = 0; t < n_tets; ++t) {
-    const SortedCorners s = sorted_corners(mesh.tets[t]);
-    pass_of_tet[t] = {pass_of_point[s.v[0]], pass_of_point[s.v[1]]};
-  }
-  pass_of_point = std::vector<std::uint8_t>();
+
+ private:
   struct Entry {
     std::int32_t b, c;
     std::uint32_t record;
     std::int32_t region;
   };
-  const auto is_before = [](const Entry& x, const Entry& y) {
-    return x.b != y.b ? x.b < y.b : x.c != y.c ? x.c < y.c : x.record < y.record;
+  struct Scratch {
+    std::vector<Entry> entries;
+    std::vector<std::uint32_t> start, fill;
+    KeptFaces kept;  // a pass's faces, copied out at their size
   };
-  std::vector<Entry> entries;
-  std::vector<std::uint32_t> start;
-  for (std::size_t pass = 0; pass + 1 < pass_start.size(); ++pass) {
-    const std::size_t lo = pass_start[pass], hi = pass_start[pass + 1];
+
+  // A tet's faces are the 3 that hold its smallest corner v0 (a = v0) and the one opposite (a = v1).
+  void count_faces_per_point() {
+    const std::size_t n_points = mesh_.n_points(), n_tets = mesh_.n_tets();
+    // Each worker counts a share of the tets into its own array; the arrays are summed.
+    constexpr std::size_t kChunks = 64;
+    const std::size_t workers = parallel_task_workers(kChunks, threads_);
+    std::vector<std::vector<std::uint32_t>> counts(workers);
+    parallel_tasks(kChunks, threads_, [&](std::size_t chunk, std::size_t worker) {
+      std::vector<std::uint32_t>& count = counts[worker];
+      if (count.empty()) count.assign(n_points, 0);
+      for (std::size_t t = n_tets * chunk / kChunks; t < n_tets * (chunk + 1) / kChunks; ++t) {
+        const SortedCorners s = sorted_corners(mesh_.tets[t]);
+        count[s.v[0]] += 3;
+        ++count[s.v[1]];
+      }
+    });
+    per_point_ = std::move(counts[0]);
+    per_point_.resize(n_points, 0);
+    for (std::size_t w = 1; w < workers; ++w)
+      if (!counts[w].empty())
+        for (std::size_t p = 0; p < n_points; ++p) per_point_[p] += counts[w][p];
+  }
+
+  // Passes: points [pass_start_[k], pass_start_[k + 1]), at least one point each, at most 255.
+  void plan_passes(std::size_t max_entries) {
+    const std::size_t n_points = mesh_.n_points(), n_tets = mesh_.n_tets();
+    constexpr std::size_t kMaxPasses = 255;
+    max_entries = std::max({max_entries, std::size_t{1}, (n_tets * 4 + kMaxPasses - 1) / (kMaxPasses - 1)});
+    pass_start_ = {0};
+    std::vector<std::uint8_t> pass_of_point(n_points);
+    for (std::size_t p = 0, count = 0; p < n_points; ++p) {
+      if (p > pass_start_.back() && count + per_point_[p] > max_entries) pass_start_.push_back(p), count = 0;
+      count += per_point_[p];
+      pass_of_point[p] = static_cast<std::uint8_t>(pass_start_.size() - 1);
+    }
+    pass_start_.push_back(n_points);
+    pass_of_tet_.resize(n_tets);
+    parallel_for(n_tets, threads_, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t t = begin; t < end; ++t) {
+        const SortedCorners s = sorted_corners(mesh_.tets[t]);
+        pass_of_tet_[t] = {pass_of_point[s.v[0]], pass_of_point[s.v[1]]};
+      }
+    });
+    // The tets a pass needs lie between its first and last: a mesh numbered along a space-filling
+    // curve (vol2tet's) has them close together, so a pass scans a small part of the tets.
+    pass_tets_.assign(pass_start_.size() - 1, {n_tets, 0});
+    for (std::size_t t = 0; t < n_tets; ++t)
+      for (const std::uint8_t pass : pass_of_tet_[t]) {
+        auto& [first, end] = pass_tets_[pass];
+        first = std::min(first, t);
+        end = t + 1;
+      }
+  }
+
+  void match_pass(std::size_t pass, Scratch& scratch, KeptFaces& out) const {
+    KeptFaces& kept = scratch.kept;
+    kept.outer.clear();
+    kept.between.clear();
+    kept.nonmanifold = 0;
+    const std::size_t lo = pass_start_[pass], hi = pass_start_[pass + 1];
+    std::vector<std::uint32_t>& start = scratch.start;
     start.assign(hi - lo + 1, 0);
-    for (std::size_t p = lo; p < hi; ++p) start[p - lo + 1] = start[p - lo] + per_point[p];
+    for (std::size_t p = lo; p < hi; ++p) start[p - lo + 1] = start[p - lo] + per_point_[p];
+    std::vector<Entry>& entries = scratch.entries;
     entries.resize(start.back());
-    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-    for (std::size_t t = 0; t < n_tets; ++t) {
-      const bool has_three = pass_of_tet[t][0] == pass, has_one = pass_of_tet[t][1] == pass;
+    std::vector<std::uint32_t>& fill = scratch.fill;
+    fill.assign(start.begin(), start.end() - 1);
+    for (std::size_t t = pass_tets_[pass].first; t < pass_tets_[pass].second; ++t) {
+      const bool has_three = pass_of_tet_[t][0] == pass, has_one = pass_of_tet_[t][1] == pass;
       if (!has_three && !has_one) continue;
-      const SortedCorners s = sorted_corners(mesh.tets[t]);
-      const std::int32_t region = model.element_region[t];
+      const SortedCorners s = sorted_corners(mesh_.tets[t]);
+      const std::int32_t region = model_.element_region[t];
       const auto record = [t, &s](int missing) {
         return static_cast<std::uint32_t>(t * 4 + static_cast<std::size_t>(kFaceMissing[s.k[missing]]));
       };
@@ -271,6 +349,9 @@ void match_faces(const TetMesh& mesh, const FeModel& model, std::size_t max_entr
       }
       if (has_one) entries[fill[static_cast<std::size_t>(s.v[1]) - lo]++] = {s.v[2], s.v[3], record(0), region};
     }
+    const auto is_before = [](const Entry& x, const Entry& y) {
+      return x.b != y.b ? x.b < y.b : x.c != y.c ? x.c < y.c : x.record < y.record;
+    };
     for (std::size_t p = 0; p + lo < hi; ++p) {
       Entry* begin = entries.data() + start[p];
       Entry* end = entries.data() + start[p + 1];
@@ -292,54 +373,94 @@ void match_faces(const TetMesh& mesh, const FeModel& model, std::size_t max_entr
           if (x.region < y.region) kept.between.push_back({x.record, y.region});
           if (y.region < x.region) kept.between.push_back({y.record, x.region});
         } else {
-          nonmanifold += static_cast<std::size_t>(j - i);
+          kept.nonmanifold += static_cast<std::size_t>(j - i);
         }
         i = j;
       }
     }
+    out.outer.assign(kept.outer.begin(), kept.outer.end());
+    out.between.assign(kept.between.begin(), kept.between.end());
+    out.nonmanifold = kept.nonmanifold;
   }
-}
+
+  const TetMesh& mesh_;
+  const FeModel& model_;
+  const int threads_;
+  std::vector<std::uint32_t> per_point_;
+  std::vector<std::size_t> pass_start_;
+  std::vector<std::array<std::uint8_t, 2>> pass_of_tet_;
+  std::vector<std::pair<std::size_t, std::size_t>> pass_tets_;  // per pass: its tets lie in [first, second)
+};
 
 FaceRef face_of(std::uint32_t record) {
   return {static_cast<std::int32_t>(record / 4), static_cast<std::int32_t>(record % 4)};
 }
 
-void find_faces(const TetMesh& mesh, FeModel& model, std::size_t max_entries) {
-  KeptFaces kept;
-  match_faces(mesh, model, max_entries, kept, model.nonmanifold_faces);
-  // In record order the faces of every set come sorted by element, then face.
-  std::sort(kept.outer.begin(), kept.outer.end());
+// Each region's outer boundary, then its pieces when it has several: regions side by side, each
+// worker with its own union-find arrays (per point, -1 outside a call).
+void add_boundaries(const TetMesh& mesh, FeModel& model, std::vector<KeptFaces>& kept, int threads) {
   const std::size_t n_regions = model.regions.size();
-  std::vector<std::vector<FaceRef>> outer(n_regions);
-  for (const auto record : kept.outer) outer[model.element_region[record / 4]].push_back(face_of(record));
-  kept.outer = std::vector<std::uint32_t>();
-  std::vector<std::int32_t> parent(mesh.n_points(), -1), piece_of(mesh.n_points(), -1);
-  for (std::size_t r = 0; r < n_regions; ++r) {
-    if (outer[r].empty()) continue;
-    FaceSet all{"SURF_" + model.regions[r].name, static_cast<int>(r), -1, 0, std::move(outer[r])};
-    for (const FaceRef f : all.faces) all.area += face_area(mesh, f);
-    std::vector<FaceSet> pieces = split_pieces(mesh, all, parent, piece_of);
-    model.boundaries.push_back(std::move(all));
+  std::vector<std::vector<std::uint32_t>> outer(n_regions);
+  {
+    std::vector<std::size_t> counts(n_regions, 0);
+    for (const KeptFaces& k : kept)
+      for (const auto record : k.outer) ++counts[model.element_region[record / 4]];
+    for (std::size_t r = 0; r < n_regions; ++r) outer[r].reserve(counts[r]);
+  }
+  for (KeptFaces& k : kept) {
+    for (const auto record : k.outer) outer[model.element_region[record / 4]].push_back(record);
+    k.outer = std::vector<std::uint32_t>();
+  }
+  struct UnionFind {
+    std::vector<std::int32_t> parent, piece_of;
+  };
+  std::vector<UnionFind> scratch(parallel_task_workers(n_regions, threads));
+  std::vector<std::vector<FaceSet>> sets(n_regions);
+  parallel_tasks(n_regions, threads, [&](std::size_t r, std::size_t worker) {
+    if (outer[r].empty()) return;
+    // In record order the faces come sorted by element, then face.
+    std::sort(outer[r].begin(), outer[r].end());
+    FaceSet all{"SURF_" + model.regions[r].name, static_cast<int>(r), -1, 0, {}};
+    all.faces.reserve(outer[r].size());
+    for (const auto record : outer[r]) {
+      all.faces.push_back(face_of(record));
+      all.area += face_area(mesh, all.faces.back());
+    }
+    outer[r] = std::vector<std::uint32_t>();
+    UnionFind& uf = scratch[worker];
+    if (uf.parent.empty()) uf.parent.assign(mesh.n_points(), -1), uf.piece_of.assign(mesh.n_points(), -1);
+    std::vector<FaceSet> pieces = split_pieces(mesh, all, uf.parent, uf.piece_of);
+    sets[r].push_back(std::move(all));
     if (pieces.size() > 1)
       for (std::size_t k = 0; k < pieces.size(); ++k) {
         pieces[k].name = "SURF_" + model.regions[r].name + "_" + std::to_string(k + 1);
         pieces[k].piece = static_cast<int>(k) + 1;
-        model.boundaries.push_back(std::move(pieces[k]));
+        sets[r].push_back(std::move(pieces[k]));
       }
+  });
+  for (auto& region_sets : sets)
+    for (auto& set : region_sets) model.boundaries.push_back(std::move(set));
+}
+
+void find_faces(const TetMesh& mesh, FeModel& model, std::size_t max_entries, int threads) {
+  std::vector<KeptFaces> kept = FaceMatcher(mesh, model, max_entries, threads).run();
+  std::vector<KeptFaces::Between> between;
+  for (KeptFaces& k : kept) {
+    model.nonmanifold_faces += k.nonmanifold;
+    between.insert(between.end(), k.between.begin(), k.between.end());
+    k.between = std::vector<KeptFaces::Between>();
   }
+  add_boundaries(mesh, model, kept, threads);
   // Interfaces in ascending (a, b), each sorted by element and face.
-  std::sort(kept.between.begin(), kept.between.end(),
-            [&model](const KeptFaces::Between& x, const KeptFaces::Between& y) {
-              const int xa = model.element_region[x.record / 4], ya = model.element_region[y.record / 4];
-              return xa != ya ? xa < ya : x.other != y.other ? x.other < y.other : x.record < y.record;
-            });
-  for (std::size_t i = 0; i < kept.between.size();) {
-    const int a = model.element_region[kept.between[i].record / 4], b = kept.between[i].other;
+  std::sort(between.begin(), between.end(), [&model](const KeptFaces::Between& x, const KeptFaces::Between& y) {
+    const int xa = model.element_region[x.record / 4], ya = model.element_region[y.record / 4];
+    return xa != ya ? xa < ya : x.other != y.other ? x.other < y.other : x.record < y.record;
+  });
+  for (std::size_t i = 0; i < between.size();) {
+    const int a = model.element_region[between[i].record / 4], b = between[i].other;
     FaceSet set{"IFACE_" + model.regions[a].name + "_" + model.regions[b].name, a, b, 0, {}};
-    for (;
-         i < kept.between.size() && kept.between[i].other == b && model.element_region[kept.between[i].record / 4] == a;
-         ++i) {
-      set.faces.push_back(face_of(kept.between[i].record));
+    for (; i < between.size() && between[i].other == b && model.element_region[between[i].record / 4] == a; ++i) {
+      set.faces.push_back(face_of(between[i].record));
       set.area += face_area(mesh, set.faces.back());
     }
     model.interfaces.push_back(std::move(set));
@@ -415,9 +536,15 @@ FeModel build_fe_model(const TetMesh& mesh, const ModelSpec& spec) {
     throw InputError("too many tets for a deck (" + std::to_string(mesh.n_tets()) + ")");
   assign_regions(mesh, spec, model);
   assign_materials(mesh, spec, model);
-  for (const auto& t : mesh.tets)
-    if (!(signed_volume(mesh, t) > 0)) ++model.inverted_elements;
-  if (spec.with_faces) find_faces(mesh, model, spec.face_pass_entries);
+  std::atomic<std::size_t> inverted{0};
+  parallel_for(mesh.n_tets(), spec.threads, [&](std::size_t begin, std::size_t end) {
+    std::size_t count = 0;
+    for (std::size_t t = begin; t < end; ++t)
+      if (!(signed_volume(mesh, mesh.tets[t]) > 0)) ++count;
+    inverted += count;
+  });
+  model.inverted_elements = inverted;
+  if (spec.with_faces) find_faces(mesh, model, spec.face_pass_entries, spec.threads);
   return model;
 }
 

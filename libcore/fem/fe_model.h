@@ -131,8 +131,11 @@ struct ModelSpec {
   std::vector<Material> element_materials;
   bool with_faces = true;  //!< compute boundaries and interfaces (false: element sets only)
   //! Most faces held at once while matching faces (16 bytes each; more passes over the tets when
-  //! fewer): 2^20, 16 MiB, makes a 2.7M-tet mesh 11 passes.
-  std::size_t face_pass_entries = std::size_t{1} << 20;
+  //! fewer), shared among the threads: 2^19, 8 MiB, makes a 2.7M-tet mesh 21 passes on one thread.
+  std::size_t face_pass_entries = std::size_t{1} << 19;
+  //! Threads for the face passes, the regions' boundaries and the volume checks; the model is the
+  //! same for any count.
+  int threads = 1;
 };
 
 //! \brief Regions, element sets, boundary and interface faces of `mesh`; `mesh`

@@ -117,9 +117,15 @@ TEST(FeModel, FacesMatchABruteForceMapInAnyNumberOfPasses) {
     for (const FaceRef f : faces) out.push_back({f.element, f.face});
     return out;
   };
-  for (const std::size_t entries : {std::size_t{1}, std::size_t{100}, std::size_t{1} << 20}) {
+  for (const auto& [entries, threads] : {std::pair<std::size_t, int>{1, 1},
+                                         {100, 1},
+                                         {std::size_t{1} << 20, 1},
+                                         {100, 2},
+                                         {std::size_t{1} << 20, 2},
+                                         {1000, 3}}) {
     core::fem::ModelSpec spec;
     spec.face_pass_entries = entries;
+    spec.threads = threads;
     const auto model = core::fem::build_fe_model(mesh, spec);
     EXPECT_EQ(model.nonmanifold_faces, 0u);
     std::size_t wholes = 0;
@@ -143,6 +149,38 @@ TEST(FeModel, FacesMatchABruteForceMapInAnyNumberOfPasses) {
                                              mesh.points[t[k[2]]] - mesh.points[t[k[0]]]));
       }
       EXPECT_NEAR(set.area, area, 1e-9) << set.name;
+    }
+  }
+}
+
+// Threads share the passes and the regions: the model (every set, its faces in order, its area to
+// the last bit, the counts) is the same for any thread count.
+TEST(FeModel, SameModelForAnyThreadCount) {
+  const core::TetMesh mesh = shuffled_block(14, 5);
+  core::fem::ModelSpec spec;
+  spec.face_pass_entries = 5000;
+  const auto one = core::fem::build_fe_model(mesh, spec);
+  ASSERT_GT(one.boundaries.size(), 3u);
+  for (const int threads : {2, 3, 8}) {
+    spec.threads = threads;
+    const auto many = core::fem::build_fe_model(mesh, spec);
+    EXPECT_EQ(many.elements, one.elements);
+    EXPECT_EQ(many.element_region, one.element_region);
+    EXPECT_EQ(many.inverted_elements, one.inverted_elements);
+    EXPECT_EQ(many.nonmanifold_faces, one.nonmanifold_faces);
+    for (auto sets : {&core::fem::FeModel::boundaries, &core::fem::FeModel::interfaces}) {
+      ASSERT_EQ((many.*sets).size(), (one.*sets).size()) << threads;
+      for (std::size_t i = 0; i < (one.*sets).size(); ++i) {
+        const auto& x = (many.*sets)[i];
+        const auto& y = (one.*sets)[i];
+        EXPECT_EQ(x.name, y.name);
+        EXPECT_EQ(x.area, y.area) << x.name;
+        ASSERT_EQ(x.faces.size(), y.faces.size()) << x.name;
+        for (std::size_t f = 0; f < x.faces.size(); ++f) {
+          EXPECT_EQ(x.faces[f].element, y.faces[f].element);
+          EXPECT_EQ(x.faces[f].face, y.faces[f].face);
+        }
+      }
     }
   }
 }

@@ -318,10 +318,14 @@ void run(const core::cli::Args& args, core::cli::Report& report) {
                                     {"shape_passes", r.shape_passes},
                                     {"shape_seconds", r.shape_seconds},
                                     {"removal_seconds", r.removal_seconds}};
-    nlohmann::json entry = {
-        {"seed", t.seed},           {"min_dihedral", t.min_dihedral}, {"max_dihedral", t.max_dihedral},
-        {"tets", t.tets},           {"seconds", t.seconds},           {"phases", p},
-        {"sliver_removal", removal}};
+    nlohmann::json entry = {{"seed", t.seed},
+                            {"min_dihedral", t.min_dihedral},
+                            {"max_dihedral", t.max_dihedral},
+                            {"tets", t.tets},
+                            {"seconds", t.seconds},
+                            {"phases", p},
+                            {"probe_points", t.probe_points},
+                            {"sliver_removal", removal}};
     if (!t.error.empty()) {
       entry["error"] = t.error;
       core::log::warn("try with seed " + std::to_string(t.seed) + " failed: " + t.error + " (" + where + ")");

@@ -5,8 +5,8 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Labeled_mesh_domain_3.h>
-#include <CGAL/Mesh_complex_3_in_triangulation_3.h>
 #include <CGAL/Mesh_3/Dump_c3t3.h>
+#include <CGAL/Mesh_complex_3_in_triangulation_3.h>
 #include <CGAL/Mesh_criteria_3.h>
 #include <CGAL/Mesh_triangulation_3.h>
 #include <CGAL/exude_mesh_3.h>
@@ -23,6 +23,7 @@
 #include <unordered_map>
 
 #include "libcore/errors.h"
+#include "libcore/surface/closest_point.h"
 #include "libcore/util/seconds_since.h"
 
 // The Mesh_3 types, in a namespace of their own so that the specialisation below can name them.
@@ -112,14 +113,54 @@ std::vector<Kernel::Vector_3> ray_directions(unsigned seed) {
   return out;
 }
 
-// The first surface points: from each seed, rays to where the label changes, inserted as surface
-// vertices. This is CGAL's initialize_triangulation_from_labeled_image (Mesh_3 5.5) with our seeds
-// (one per connected component, plus the thin parts) and without its printing to std::cout.
-void insert_initial_points(C3t3& c3t3, const Domain& domain, const std::vector<CgalSeed>& seeds, unsigned seed) {
+// Inserts `point` (on the surface patch `index`) as a surface vertex, unless a vertex lies closer
+// than `min_spacing` or the point would be hidden. CGAL's own insertion of initial points, as in
+// initialize_triangulation_from_labeled_image (Mesh_3 5.5).
+bool insert_surface_point(C3t3& c3t3, const Point& point, const Domain::Index& index, double min_spacing) {
   Triangulation& tr = c3t3.triangulation();
   const auto cwsr = tr.geom_traits().compare_weighted_squared_radius_3_object();
   const auto cp = tr.geom_traits().construct_point_3_object();
   const auto cwp = tr.geom_traits().construct_weighted_point_3_object();
+  const Triangulation::Weighted_point wp = cwp(point);
+  // Points closer than the spacing to one already inserted (rays of nearby seeds meeting the
+  // surface at nearly the same place) would make tiny edges that the radius-edge criterion
+  // then refines around, multiplying the tets.
+  if (min_spacing > 0 && tr.dimension() == 3) {
+    const Triangulation::Vertex_handle near = tr.nearest_power_vertex(point);
+    if (near != Triangulation::Vertex_handle() && !tr.is_infinite(near) && c3t3.in_dimension(near) < 3 &&
+        CGAL::squared_distance(cp(tr.point(near)), point) < min_spacing * min_spacing)
+      return false;
+  }
+  Triangulation::Locate_type lt;
+  int li = 0, lj = 0;
+  const Triangulation::Cell_handle cell = tr.locate(wp, lt, li, lj);
+  if (lt != Triangulation::OUTSIDE_AFFINE_HULL) {  // would the point be hidden?
+    if (tr.dimension() == 1 && tr.side_of_power_segment(cell, wp, true) != CGAL::ON_BOUNDED_SIDE) return false;
+    if (tr.dimension() == 2 && tr.side_of_power_circle(cell, 3, wp, true) != CGAL::ON_BOUNDED_SIDE) return false;
+    if (tr.dimension() == 3 && tr.side_of_power_sphere(cell, wp, true) != CGAL::ON_BOUNDED_SIDE) return false;
+  }
+  std::vector<Triangulation::Vertex_handle> conflicts;
+  if (tr.dimension() == 3) {
+    tr.vertices_on_conflict_zone_boundary(wp, cell, std::back_inserter(conflicts));
+  } else {
+    for (auto v = tr.finite_vertices_begin(); v != tr.finite_vertices_end(); ++v)
+      if (cwsr(tr.point(v), FT(0)) == CGAL::SMALLER) conflicts.push_back(v);
+  }
+  for (const auto& v : conflicts) {  // inside a weighted (protecting) ball: there are none here, kept as CGAL's
+    if (tr.is_infinite(v) || cwsr(tr.point(v), FT(0)) == CGAL::EQUAL) continue;
+    if (cwsr(tr.point(v), -tr.min_squared_distance(point, cp(tr.point(v)))) != CGAL::LARGER) return false;
+  }
+  const Triangulation::Vertex_handle v = tr.insert(wp);
+  if (v == Triangulation::Vertex_handle()) return false;
+  c3t3.set_dimension(v, 2);
+  c3t3.set_index(v, index);
+  return true;
+}
+
+// The first surface points: from each seed, rays to where the label changes, inserted as surface
+// vertices. This is CGAL's initialize_triangulation_from_labeled_image (Mesh_3 5.5) with our seeds
+// (one per connected component, plus the thin parts) and without its printing to std::cout.
+void insert_initial_points(C3t3& c3t3, const Domain& domain, const std::vector<CgalSeed>& seeds, unsigned seed) {
   const auto intersection = domain.construct_intersection_object();
   const std::vector<Kernel::Vector_3> directions = ray_directions(seed);
   for (const CgalSeed& s : seeds) {
@@ -127,46 +168,77 @@ void insert_initial_points(C3t3& c3t3, const Domain& domain, const std::vector<C
     for (const auto& direction : directions) {
       const auto hit = intersection(Kernel::Segment_3(start, start + s.reach * direction));
       if (std::get<2>(hit) == 0) continue;
-      const Triangulation::Weighted_point wp = cwp(std::get<0>(hit));
-      // Points closer than the spacing to one already inserted (rays of nearby seeds meeting the
-      // surface at nearly the same place) would make tiny edges that the radius-edge criterion
-      // then refines around, multiplying the tets.
-      if (s.min_spacing > 0 && tr.dimension() == 3) {
-        const Triangulation::Vertex_handle near = tr.nearest_power_vertex(std::get<0>(hit));
-        if (near != Triangulation::Vertex_handle() && !tr.is_infinite(near) &&
-            CGAL::squared_distance(cp(tr.point(near)), std::get<0>(hit)) < s.min_spacing * s.min_spacing)
-          continue;
-      }
-      Triangulation::Locate_type lt;
-      int li = 0, lj = 0;
-      const Triangulation::Cell_handle cell = tr.locate(wp, lt, li, lj);
-      if (lt != Triangulation::OUTSIDE_AFFINE_HULL) {  // would the point be hidden?
-        if (tr.dimension() == 1 && tr.side_of_power_segment(cell, wp, true) != CGAL::ON_BOUNDED_SIDE) continue;
-        if (tr.dimension() == 2 && tr.side_of_power_circle(cell, 3, wp, true) != CGAL::ON_BOUNDED_SIDE) continue;
-        if (tr.dimension() == 3 && tr.side_of_power_sphere(cell, wp, true) != CGAL::ON_BOUNDED_SIDE) continue;
-      }
-      std::vector<Triangulation::Vertex_handle> conflicts;
-      if (tr.dimension() == 3) {
-        tr.vertices_on_conflict_zone_boundary(wp, cell, std::back_inserter(conflicts));
-      } else {
-        for (auto v = tr.finite_vertices_begin(); v != tr.finite_vertices_end(); ++v)
-          if (cwsr(tr.point(v), FT(0)) == CGAL::SMALLER) conflicts.push_back(v);
-      }
-      bool is_protected = false;  // inside a weighted (protecting) ball: there are none here, kept as CGAL's
-      for (const auto& v : conflicts) {
-        if (tr.is_infinite(v) || cwsr(tr.point(v), FT(0)) == CGAL::EQUAL) continue;
-        if (cwsr(tr.point(v), -tr.min_squared_distance(std::get<0>(hit), cp(tr.point(v)))) != CGAL::LARGER) {
-          is_protected = true;
-          break;
-        }
-      }
-      if (is_protected) continue;
-      const Triangulation::Vertex_handle v = tr.insert(wp);
-      if (v == Triangulation::Vertex_handle()) continue;
-      c3t3.set_dimension(v, 2);
-      c3t3.set_index(v, std::get<1>(hit));
+      insert_surface_point(c3t3, std::get<0>(hit), std::get<1>(hit), s.min_spacing);
     }
   }
+}
+
+// The voxel check (CgalCriteria::probe_rounds): every pair of 6-neighbour voxels of different
+// subdomains whose centres do not both lie in cells of their own subdomains gets a surface point
+// where the segment between the centres crosses the domain's boundary. Returns how many were
+// inserted. Voxel centres are located in block order, each from the cell of the one before, so
+// the walks are short; each centre is located once.
+std::size_t insert_probe_points(C3t3& c3t3, const Domain& domain, const LabelBlock& block, double min_spacing,
+                                double tolerance) {
+  Triangulation& tr = c3t3.triangulation();
+  if (tr.dimension() != 3) return 0;
+  const auto cwp = tr.geom_traits().construct_weighted_point_3_object();
+  const auto intersection = domain.construct_intersection_object();
+  const std::size_t nx = static_cast<std::size_t>(block.size[0]), ny = static_cast<std::size_t>(block.size[1]),
+                    nz = static_cast<std::size_t>(block.size[2]);
+  const std::size_t sy = nx, sz = nx * ny;
+  auto centre = [&](std::size_t n) {
+    return Point(static_cast<double>(n % sy) * block.spacing[0], static_cast<double>((n / sy) % ny) * block.spacing[1],
+                 static_cast<double>(n / sz) * block.spacing[2]);
+  };
+  std::vector<std::int16_t> meshed(block.subdomain.size(), -1);  // subdomain of the cell at the centre
+  Triangulation::Cell_handle hint;
+  auto meshed_at = [&](std::size_t n) {
+    if (meshed[n] < 0) {
+      hint = tr.locate(cwp(centre(n)), hint);
+      meshed[n] = static_cast<std::int16_t>(c3t3.is_in_complex(hint) ? c3t3.subdomain_index(hint) : 0);
+    }
+    return meshed[n];
+  };
+  std::vector<std::pair<std::size_t, std::size_t>> lost;
+  for (std::size_t n = 0; n < block.subdomain.size(); ++n) {
+    const std::size_t i = n % sy, j = (n / sy) % ny, k = n / sz;
+    const std::uint8_t v = block.subdomain[n];
+    for (int axis = 0; axis < 3; ++axis) {
+      const bool is_inside = axis == 0 ? i + 1 < nx : axis == 1 ? j + 1 < ny : k + 1 < nz;
+      const std::size_t m = n + (axis == 0 ? 1 : axis == 1 ? sy : sz);
+      if (!is_inside || block.subdomain[m] == v) continue;
+      if (meshed_at(n) != v || meshed_at(m) != block.subdomain[m]) lost.emplace_back(n, m);
+    }
+  }
+  if (lost.empty()) return 0;
+  // Of those, the ones whose crossing point is farther than `tolerance` from the surface mesh: a
+  // centre on the wrong side of a surface that passes close by is the staircase of the voxels,
+  // which the facet distance criterion already bounds; a point there would only refine.
+  SurfaceMesh surface;
+  const auto cp = tr.geom_traits().construct_point_3_object();
+  for (auto f = c3t3.facets_in_complex_begin(); f != c3t3.facets_in_complex_end(); ++f) {
+    const int first = static_cast<int>(surface.points.size());
+    for (int corner = 1; corner <= 3; ++corner) {
+      const Point p = cp(tr.point(f->first->vertex((f->second + corner) & 3)));
+      surface.points.push_back({CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())});
+    }
+    surface.triangles.push_back({first, first + 1, first + 2});
+  }
+  if (surface.triangles.empty()) return 0;
+  const ClosestPointTree tree(surface);
+  std::size_t inserted = 0;
+  for (const auto& [n, m] : lost) {
+    const auto hit = intersection(Kernel::Segment_3(centre(n), centre(m)));
+    if (std::get<2>(hit) == 0) continue;
+    const Point& p = std::get<0>(hit);
+    std::optional<Vec3> near;
+    if (tree.squared_distance({CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}, near) <=
+        tolerance * tolerance)
+      continue;
+    if (insert_surface_point(c3t3, p, std::get<1>(hit), min_spacing)) ++inserted;
+  }
+  return inserted;
 }
 
 CgalMesh extract(const C3t3& c3t3) {
@@ -195,7 +267,8 @@ CgalMesh extract(const C3t3& c3t3) {
     // points away from c's opposite vertex (or towards the mirror's when c's is the infinite vertex).
     const bool c_finite = !c3t3.triangulation().is_infinite(c->vertex(i));
     const Triangulation::Vertex_handle apex = c_finite ? c->vertex(i) : mirror->vertex(mirror->index(c));
-    const Point apex_point = c3t3.triangulation().geom_traits().construct_point_3_object()(c3t3.triangulation().point(apex));
+    const Point apex_point =
+        c3t3.triangulation().geom_traits().construct_point_3_object()(c3t3.triangulation().point(apex));
     const Vec3 a = out.points[static_cast<std::size_t>(t[0])], b = out.points[static_cast<std::size_t>(t[1])],
                d = out.points[static_cast<std::size_t>(t[2])];
     const Vec3 q{CGAL::to_double(apex_point.x()), CGAL::to_double(apex_point.y()), CGAL::to_double(apex_point.z())};
@@ -258,15 +331,17 @@ CgalMesh cgal_mesh_labels(const LabelBlock& block, const CgalCriteria& criteria,
                             (block.size[2] - 1) * block.spacing[2]);
     CGAL::Random random(seed);
     const LabelBlock* image = &block;
-    Domain domain(params::function = [image](const Point& p) {
-                    return subdomain_at(*image, {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())});
-                  },
-                  params::bounding_object = bbox, params::relative_error_bound = criteria.relative_error_bound,
-                  params::p_rng = &random);
+    Domain domain(
+        params::function =
+            [image](const Point& p) {
+              return subdomain_at(*image, {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())});
+            },
+        params::bounding_object = bbox, params::relative_error_bound = criteria.relative_error_bound,
+        params::p_rng = &random);
     const SizeField facet_size{&block, criteria.facet_size, criteria.fine_facet_size};
     const SizeField facet_distance{&block, criteria.facet_distance, criteria.fine_facet_distance};
-    const SizeField cell_size{&block, criteria.cell_size.empty() ? 0.0 : criteria.cell_size[0],
-                              criteria.fine_cell_size, &criteria.cell_size};
+    const SizeField cell_size{&block, criteria.cell_size.empty() ? 0.0 : criteria.cell_size[0], criteria.fine_cell_size,
+                              &criteria.cell_size};
     const Criteria mesh_criteria(params::facet_angle = criteria.facet_angle, params::facet_size = facet_size,
                                  params::facet_distance = facet_distance,
                                  params::cell_radius_edge_ratio = criteria.cell_radius_edge,
@@ -285,6 +360,20 @@ CgalMesh cgal_mesh_labels(const LabelBlock& block, const CgalCriteria& criteria,
     CGAL::refine_mesh_3(c3t3, domain, mesh_criteria, params::no_perturb(), params::no_exude(), params::no_lloyd(),
                         params::no_odt());
     out.phases.push_back({"refine", seconds_since(start)});
+    if (criteria.probe_rounds > 0) {
+      start = clock::now();
+      // Both follow the sizes: a coarser mesh asked for is not refined back to the voxels.
+      const double spacing = criteria.probe_spacing > 0 ? criteria.probe_spacing : 0.35 * criteria.facet_size;
+      const double tolerance = criteria.probe_tolerance > 0 ? criteria.probe_tolerance : 1.5 * criteria.facet_distance;
+      for (int round = 0; round < criteria.probe_rounds; ++round) {
+        const std::size_t added = insert_probe_points(c3t3, domain, block, spacing, tolerance);
+        out.probe_points.push_back(added);
+        if (added == 0) break;
+        CGAL::refine_mesh_3(c3t3, domain, mesh_criteria, params::no_perturb(), params::no_exude(), params::no_lloyd(),
+                            params::no_odt());
+      }
+      out.phases.push_back({"probe", seconds_since(start)});
+    }
     if (plan.lloyd_iterations > 0) {
       start = clock::now();
       CGAL::lloyd_optimize_mesh_3(c3t3, domain, params::time_limit = plan.phase_time_limit,
@@ -303,8 +392,10 @@ CgalMesh cgal_mesh_labels(const LabelBlock& block, const CgalCriteria& criteria,
       out.phases.push_back({"exude", seconds_since(start)});
     }
     std::vector<CgalPhase> phases = std::move(out.phases);
+    std::vector<std::size_t> probe_points = std::move(out.probe_points);
     out = extract(c3t3);
     out.phases = std::move(phases);
+    out.probe_points = std::move(probe_points);
     out.initial_points = initial;
     return out;
   } catch (const core::Error&) {

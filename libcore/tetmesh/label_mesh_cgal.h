@@ -37,6 +37,18 @@ struct CgalCriteria {
   double fine_facet_distance = 0.25;
   double fine_cell_size = 1;
   double relative_error_bound = 1e-6;  //!< of the block's half diagonal, for surface points
+  //! Rounds of the voxel check after the refinement: two 6-neighbour voxels of different subdomains
+  //! whose centres the mesh does not put in their own subdomains have a piece of surface between
+  //! them that the refinement never saw (a one-voxel crevice, a thin sheet, a vessel): a point
+  //! is put on the surface between them and the mesh refined again. 0 = no check.
+  int probe_rounds = 3;
+  //! Probe points closer than this (mm) to a surface point already in the mesh are skipped; 0 =
+  //! 0.35 facet_size (0.7 voxel at the default sizes).
+  double probe_spacing = 0;
+  //! Probe points within this distance (mm) of the surface mesh are skipped: a voxel centre on the
+  //! wrong side of a surface passing close by is the voxels' staircase; 0 = 1.5 facet_distance
+  //! (0.6 voxel at the default sizes).
+  double probe_tolerance = 0;
 };
 
 //! A point inside a part of the domain from which rays are shot to put the first surface points
@@ -51,8 +63,9 @@ struct CgalSeed {
 };
 
 struct CgalQualityPlan {
-  int lloyd_iterations = 20;               //!< 0 = no Lloyd
-  std::vector<double> perturb_bounds{0, 15, 18, 20};  //!< sliver bounds, degrees, in order; 0 = CGAL's "as far as it goes"
+  int lloyd_iterations = 20;  //!< 0 = no Lloyd
+  std::vector<double> perturb_bounds{0, 15, 18,
+                                     20};  //!< sliver bounds, degrees, in order; 0 = CGAL's "as far as it goes"
   double exude_bound = 20;                 //!< degrees; < 0 = no exudation
   double phase_time_limit = 0;             //!< seconds per optimisation phase, 0 = none
 };
@@ -71,6 +84,7 @@ struct CgalMesh {
   std::vector<std::array<int, 3>> facets;
   std::vector<int> facet_inner, facet_outer;
   std::size_t initial_points = 0;
+  std::vector<std::size_t> probe_points;  //!< surface points added by each round of the voxel check
   std::vector<CgalPhase> phases;
 };
 

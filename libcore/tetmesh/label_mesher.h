@@ -34,9 +34,11 @@ struct LabelMeshParams {
   double facet_angle = 30;    //!< lower bound on surface triangle angles, degrees, in (0, 30]
   double facet_size = 0;      //!< upper bound on surface Delaunay ball radii, mm; 0 = from size
   double facet_distance = 0;  //!< upper bound on surface triangle to surface distance, mm; 0 = from size
-  //! Upper bound on circumradius / shortest edge, >= 1. 1.3 rather than the thesis' 1.414: with the shape
-  //! smoothing the mean radius ratio on the frog's tissues rises from 0.77-0.79 to 0.80, for 13% more tets.
-  double cell_radius_edge = 1.3;
+  //! Upper bound on circumradius / shortest edge, >= 1. 1.35 rather than the thesis' 1.414: with the
+  //! shape smoothing the mean radius ratio on the frog's tissues is 0.785-0.80 (0.775-0.79 at 1.4,
+  //! 0.80 at 1.3); 1.35 pays for the surface points of the voxel check (CgalCriteria::probe_rounds)
+  //! with no more tets than 1.3 had without it.
+  double cell_radius_edge = 1.35;
   double cell_size = 0;                            //!< upper bound on tet circumradii, mm; 0 = from size
   std::map<std::int32_t, double> label_cell_size;  //!< per-label cell_size, mm
   //! At most this many tets (0 = no bound): every size is coarsened by one factor until it fits.
@@ -103,6 +105,9 @@ struct MeshTry {
   std::size_t tets = 0;
   double seconds = 0;
   std::vector<MeshPhase> phases;
+  //! Surface points added by each round of the voxel check after the refinement (voxel pairs
+  //! across the surface that the mesh put on the wrong sides, far from its surface).
+  std::vector<std::size_t> probe_points;
   SliverRemovalStats sliver_removal;
   std::string error;  //!< why CGAL stopped this try (then it has no mesh), empty when it did not
 };

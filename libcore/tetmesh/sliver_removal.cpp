@@ -5,6 +5,8 @@
 
 #include "libcore/tetmesh/sliver_removal.h"
 
+#include "libcore/surface/closest_point.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -559,18 +561,23 @@ class Improver {
       }
       const Vec3 p0 = point(tri[0]), p1 = point(tri[1]), p2 = point(tri[2]);
       if (smallest_triangle_angle(p0, p1, p2) < floor) return false;
-      const Vec3 centroid = (1.0 / 3) * (p0 + p1 + p2), normal = unit(cross(p1 - p0, p2 - p0));
-      const double reach = options_.max_surface_distance;
-      const int here = options_.subdomain_at(centroid);
-      if (here == hi ? options_.subdomain_at(centroid + reach * normal) != lo
-                     : here != lo || options_.subdomain_at(centroid - reach * normal) != hi)
-        return false;
+      if (!is_near_patch(p0, p1, p2, hi, lo)) return false;
     }
     c.touched = {a, b, r0, rn};
     return true;
   }
 
   const Vec3& point(int v) const { return points_[static_cast<std::size_t>(v)]; }
+
+  // Whether triangle (p0, p1, p2), its normal leaving subdomain hi towards lo, has its centroid
+  // within max_surface_distance of the patch between them along that normal.
+  bool is_near_patch(const Vec3& p0, const Vec3& p1, const Vec3& p2, int hi, int lo) const {
+    const Vec3 centroid = (1.0 / 3) * (p0 + p1 + p2), normal = unit(cross(p1 - p0, p2 - p0));
+    const double reach = options_.max_surface_distance;
+    const int here = options_.subdomain_at(centroid);
+    return here == hi ? options_.subdomain_at(centroid + reach * normal) == lo
+                      : here == lo && options_.subdomain_at(centroid - reach * normal) == hi;
+  }
 
   // The 2-3 flip: the face opposite corner f of t and the tet u across it become three tets around
   // the edge joining their far corners.
@@ -889,6 +896,18 @@ class Improver {
       // Far turns of the surface would show in the boundary's normals: 45 degrees at most.
       if (dot(unit(cross(p[1] - p[0], p[2] - p[0])), face_normal_[static_cast<std::size_t>(f)]) < std::sqrt(0.5))
         return -1;
+    }
+    if (options_.max_vertex_drift > 0) {
+      // The vertex's old place is on the surface: its new triangles must still pass near it, or a
+      // vertex sliding off the tip of a thin part or the rim of a crevice takes the part with it
+      // (the brain's and the kidney's surfaces lost up to 1.3 mm so, each move within its bounds).
+      const Vec3 old = point(v);
+      double nearest = kInfinity;
+      for (const int f : vertex_faces_[static_cast<std::size_t>(v)]) {
+        const std::array<Vec3, 3> p = face_corners(f, v, x);
+        nearest = std::min(nearest, squared_norm(closest_point_on_triangle(old, p[0], p[1], p[2]) - old));
+      }
+      if (nearest > options_.max_vertex_drift * options_.max_vertex_drift) return -1;
     }
     return smallest;
   }

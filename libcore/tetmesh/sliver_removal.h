@@ -61,6 +61,10 @@ struct SliverRemovalOptions {
   //! Boundary edge flips (below) are allowed when > 0: the new boundary triangles' centroids must lie
   //! within this distance (mm) of the patch along their normal, and their angles obey min_facet_angle.
   double max_surface_distance = 0;
+  //! A surface vertex's move is refused when its new triangles pass farther than this (mm) from
+  //! where it was (0 = no bound): each surface vertex is a sample of the surface, which a move must
+  //! not leave behind.
+  double max_vertex_drift = 0;
   //! Threads of the shape smoothing (its vertices move class by class, those of a class at once); the
   //! result is the same for any count. `subdomain_at` must then be safe to call from several threads.
   int threads = 1;

@@ -62,6 +62,10 @@ void improve_try(CgalMesh& m, MeshTry& mesh_try, const LabelBlock& b, const Labe
   // Twice the facet distance: Mesh_3 bounds it at the surface Delaunay balls' centres, we along
   // a new triangle's normal from its centroid, which overestimates on tilted triangles.
   removal.max_surface_distance = 2 * facet_distance;
+  // Half the facet distance: each move may leave its vertex's old place that far from the surface,
+  // and moves add up; with 0.2 mm on the frog's 1 mm voxels no tissue's surface lost more than 0.9
+  // mm, against 1.3 mm unbounded, for a mean alpha 0.005 lower.
+  removal.max_vertex_drift = 0.5 * facet_distance;
   // The labelled domain has no creases of its own (its bends come from voxels, and Mesh_3 5.5
   // protects no features): every vertex on one patch may slide on it. Creases left fixed kept
   // slivers on 1-2 voxel specks of the whole frog.
@@ -111,6 +115,7 @@ BestTry run_tries(const Selection& s, const GridGeometry& g, const detail::CgalC
     mesh_try.max_dihedral = w.max_dihedral;
     mesh_try.tets = m.tets.size();
     for (const auto& phase : m.phases) mesh_try.phases.push_back({phase.name, phase.seconds});
+    mesh_try.probe_points = m.probe_points;
     mesh_try.seconds = seconds_since(start);
     result.tries.push_back(mesh_try);
     const bool is_better =

@@ -171,9 +171,10 @@ void assign_materials(const TetMesh& mesh, const ModelSpec& spec, FeModel& model
 }
 
 // Boundary pieces: faces joined through shared corners (a union-find over points); none when the
-// boundary is one piece. `parent` and `piece_of` are per point, -1 outside any call.
-std::vector<FaceSet> split_pieces(const TetMesh& mesh, const FaceSet& boundary, std::vector<std::int32_t>& parent,
-                                  std::vector<std::int32_t>& piece_of) {
+// boundary is one piece. `areas` are the boundary's face areas; `parent` and `piece_of` are per
+// point, -1 outside any call.
+std::vector<FaceSet> split_pieces(const TetMesh& mesh, const FaceSet& boundary, const std::vector<double>& areas,
+                                  std::vector<std::int32_t>& parent, std::vector<std::int32_t>& piece_of) {
   auto find = [&parent](std::int32_t v) {
     while (parent[v] != v) v = parent[v] = parent[parent[v]];
     return v;
@@ -210,7 +211,7 @@ std::vector<FaceSet> split_pieces(const TetMesh& mesh, const FaceSet& boundary, 
   for (std::size_t i = 0; i < boundary.faces.size(); ++i) {
     FaceSet& piece = pieces[piece_of_face[i]];
     piece.faces.push_back(boundary.faces[i]);
-    piece.area += face_area(mesh, boundary.faces[i]);
+    piece.area += areas[i];
   }
   // Largest first; pieces are numbered in order of their first face, so ties
   // stay deterministic.
@@ -422,14 +423,17 @@ void add_boundaries(const TetMesh& mesh, FeModel& model, std::vector<KeptFaces>&
     std::sort(outer[r].begin(), outer[r].end());
     FaceSet all{"SURF_" + model.regions[r].name, static_cast<int>(r), -1, 0, {}};
     all.faces.reserve(outer[r].size());
+    std::vector<double> areas;  // each face's, summed again in the same order for its piece
+    areas.reserve(outer[r].size());
     for (const auto record : outer[r]) {
       all.faces.push_back(face_of(record));
-      all.area += face_area(mesh, all.faces.back());
+      areas.push_back(face_area(mesh, all.faces.back()));
+      all.area += areas.back();
     }
     outer[r] = std::vector<std::uint32_t>();
     UnionFind& uf = scratch[worker];
     if (uf.parent.empty()) uf.parent.assign(mesh.n_points(), -1), uf.piece_of.assign(mesh.n_points(), -1);
-    std::vector<FaceSet> pieces = split_pieces(mesh, all, uf.parent, uf.piece_of);
+    std::vector<FaceSet> pieces = split_pieces(mesh, all, areas, uf.parent, uf.piece_of);
     sets[r].push_back(std::move(all));
     if (pieces.size() > 1)
       for (std::size_t k = 0; k < pieces.size(); ++k) {

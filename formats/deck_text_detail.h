@@ -12,6 +12,7 @@
 #include <ostream>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "libcore/io/log.h"
@@ -33,6 +34,20 @@ inline constexpr int kRealTextRoom = 48;
 //! real_text() without allocating (a deck holds millions of numbers): writes the text into `out`
 //! (kRealTextRoom chars) and returns its size.
 int real_text_into(double value, int width, RealStyle style, char* out, bool& is_exact);
+
+//! A real's shortest exact texts, in %g and in scientific form (made compact; -1 when too long),
+//! computed once for the several widths a writer tries.
+struct ShortestReal {
+  char general[kRealTextRoom];
+  int general_size = -1;
+  char scientific[kRealTextRoom];
+  int scientific_size = -1;
+};
+void shortest_real(double value, RealStyle style, ShortestReal& out);
+//! The shortest exact text of at most `width` characters into `out`, or -1 when none fits.
+int exact_real_into(const ShortestReal& shortest, int width, char* out);
+//! real_text_into() given the value's shortest texts (shortest_real).
+int real_text_into(double value, const ShortestReal& shortest, int width, RealStyle style, char* out, bool& is_exact);
 
 class DeckText {
  public:
@@ -216,13 +231,28 @@ inline int formatted_into(double value, std::chars_format format, int precision,
 
 }  // namespace real_detail
 
-inline int real_text_into(double value, int width, RealStyle style, char* out, bool& is_exact) {
+inline void shortest_real(double value, RealStyle style, ShortestReal& out) {
+  out.general_size = real_detail::formatted_into(value, std::chars_format::general, -1, style, out.general);
+  out.scientific_size = real_detail::formatted_into(value, std::chars_format::scientific, -1, style, out.scientific);
+}
+
+inline int exact_real_into(const ShortestReal& shortest, int width, char* out) {
+  // The shortest digits in C's %g form, else in scientific form: the first that fits.
+  for (const auto& [text, size] : {std::pair<const char*, int>{shortest.general, shortest.general_size},
+                                   {shortest.scientific, shortest.scientific_size}})
+    if (size >= 0 && size <= width) {
+      std::memcpy(out, text, static_cast<std::size_t>(size));
+      return size;
+    }
+  return -1;
+}
+
+inline int real_text_into(double value, const ShortestReal& shortest, int width, RealStyle style, char* out,
+                          bool& is_exact) {
   using real_detail::formatted_into;
   is_exact = true;
+  if (const int size = exact_real_into(shortest, width, out); size >= 0) return size;
   const auto fits = [width](int size) { return size >= 0 && size <= width; };
-  // The shortest digits in C's %g form, else in scientific form: the first that fits is exact.
-  if (const int size = formatted_into(value, std::chars_format::general, -1, style, out); fits(size)) return size;
-  if (const int size = formatted_into(value, std::chars_format::scientific, -1, style, out); fits(size)) return size;
   // The shortest exact digits do not fit, so no text of `width` characters is exact: the one with
   // the most digits that fits. Precisions start from an estimate of what fits and go down.
   is_exact = false;
@@ -250,6 +280,12 @@ inline int real_text_into(double value, int width, RealStyle style, char* out, b
     }
   }
   return best >= 0 ? best : formatted_into(value, std::chars_format::scientific, 0, style, out);
+}
+
+inline int real_text_into(double value, int width, RealStyle style, char* out, bool& is_exact) {
+  ShortestReal shortest;
+  shortest_real(value, style, shortest);
+  return real_text_into(value, shortest, width, style, out, is_exact);
 }
 
 inline std::string real_text(double value, int width, RealStyle style, bool& is_exact) {

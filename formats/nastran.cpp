@@ -53,14 +53,18 @@ class CardWriter {
       text_ << '\n';
       return;
     }
+    // Each real's shortest texts serve both widths; small field only needs to know they fit.
+    for (std::size_t i = 0; i < n; ++i)
+      if (values[i].kind == Field::real)
+        detail::shortest_real(values[i].real, detail::RealStyle::nastran, shortest_[i]);
     bool fits_small = true;
-    for (std::size_t i = 0; i < n && fits_small; ++i) fits_small = format(values[i], 8, fields_[i]);
+    for (std::size_t i = 0; i < n && fits_small; ++i) fits_small = format_exact(values[i], shortest_[i], 8, fields_[i]);
     if (fits_small) {
       write_fields(name, n, 8, 8, "+");
       return;
     }
     for (std::size_t i = 0; i < n; ++i)
-      if (!format(values[i], 16, fields_[i])) {
+      if (!format(values[i], shortest_[i], 16, fields_[i])) {
         if (fields_[i].size > 16) throw core::OutputError("a value does not fit 16 columns: " + fields_[i].view());
         text_.count_rounded(1);
       }
@@ -87,7 +91,7 @@ class CardWriter {
 
   //! `v` in at most `width` columns into `out`; false when it does not fit exactly (out then holds
   //! the rounded text for a real, the full text for an integer).
-  static bool format(const Value& v, int width, FieldText& out) {
+  static bool format(const Value& v, const detail::ShortestReal& shortest, int width, FieldText& out) {
     out.size = 0;
     if (v.kind == Field::blank) return true;
     if (v.kind == Field::integer) {
@@ -95,8 +99,14 @@ class CardWriter {
       return out.size <= width;
     }
     bool is_exact = true;
-    out.size = detail::real_text_into(v.real, width, detail::RealStyle::nastran, out.text, is_exact);
+    out.size = detail::real_text_into(v.real, shortest, width, detail::RealStyle::nastran, out.text, is_exact);
     return is_exact;
+  }
+  //! As format(), without the rounded text when a real does not fit exactly (false then).
+  static bool format_exact(const Value& v, const detail::ShortestReal& shortest, int width, FieldText& out) {
+    if (v.kind != Field::real) return format(v, shortest, width, out);
+    out.size = detail::exact_real_into(shortest, width, out.text);
+    return out.size >= 0;
   }
 
   // Fields 2-9 (8 of `width` columns) on the first line, then continuation
@@ -120,6 +130,7 @@ class CardWriter {
 
   DeckText& text_;
   std::array<FieldText, kMaxFields> fields_;
+  std::array<detail::ShortestReal, kMaxFields> shortest_;
 };
 
 Value integer(long long v) { return {Field::integer, v, 0}; }

@@ -16,6 +16,7 @@
 #include "formats/tet_writers.h"
 #include "libcore/errors.h"
 #include "libcore/fem/quadratic.h"
+#include "libcore/geometry/exact_predicates.h"
 #include "libcore/io/log.h"
 #include "libcore/util/peak_memory.h"
 #include "libcore/util/seconds_since.h"
@@ -99,6 +100,25 @@ nlohmann::json material_report(const core::fem::FeModel& model) {
 }
 
 // --order: 10-node elements (midside nodes onto --surface, checked), or back to 4-node ones.
+// A tet that repeats a node or whose four nodes are coplanar has no volume: its element's Jacobian
+// is zero, which every solver refuses, so a deck holding it would fail only when it is run. (An
+// inverted tet is only warned about: its volume is there, its node order is a writer's choice.)
+// The exact predicate is asked only where the double volume is not clearly positive.
+void check_no_zero_volume_tets(const core::TetMesh& mesh, const std::string& input) {
+  for (std::size_t i = 0; i < mesh.tets.size(); ++i) {
+    const std::array<int, 4>& t = mesh.tets[i];
+    const bool repeats = t[0] == t[1] || t[0] == t[2] || t[0] == t[3] || t[1] == t[2] || t[1] == t[3] || t[2] == t[3];
+    if (!repeats) {
+      const core::Vec3 &a = mesh.points[t[0]], &b = mesh.points[t[1]], &c = mesh.points[t[2]], &d = mesh.points[t[3]];
+      if (core::dot(core::cross(b - a, c - a), d - a) > 0 || core::orientation(a, b, c, d) != 0) continue;
+    }
+    throw core::InputError("tet " + std::to_string(i + 1) + " (counting from 1) " +
+                               (repeats ? "repeats a node" : "has four coplanar nodes") +
+                               ": a zero-volume element, which solvers refuse",
+                           {input});
+  }
+}
+
 nlohmann::json apply_order(const core::cli::Args& args, core::TetMesh& mesh) {
   const std::string order = args.get<std::string>("order");
   if (args.given("surface") && order != "2") throw core::UsageError("--surface needs --order 2");
@@ -201,6 +221,7 @@ void run(const core::cli::Args& args, core::cli::Report& report, ImageStepFactor
   read.with_faces = !writer->needs_model;
   core::TetMesh mesh = formats::read_tet_mesh(args.input(), nullptr, read);
   if (mesh.tets.empty()) throw core::InputError("mesh has no tetrahedra", {args.input()});
+  check_no_zero_volume_tets(mesh, args.input());
   timing["read"] = core::seconds_since(start);
   start = std::chrono::steady_clock::now();
   const nlohmann::json order_report = apply_order(args, mesh);

@@ -35,6 +35,12 @@ case_tetgen_node_id_out_of_range() { tet_mesh m; sed -i 's/^2 2 3 4 5$/2 2 3 4 7
 case_tetgen_node_id_zero_in_one_based() { tet_mesh m; sed -i 's/^2 2 3 4 5$/2 2 3 0 5/' m.ele; previous out.inp; bad 2 'm\.ele, line 4' tet2fem m -o out.inp; }
 case_tetgen_three_nodes_per_tet() { tet_mesh m; printf '2 3 0\n1 1 2 3\n2 2 3 4\n' >m.ele; bad 2 'm\.ele, line 1' tetquality m; }
 case_tetgen_empty_mesh() { printf '0 3 0 0\n' >m.node; printf '0 4 0\n' >m.ele; previous out.inp; bad 2 'm' tet2fem m -o out.inp; }
+# Zero-volume tets (a repeated node, four coplanar nodes): tetquality counts them as `degenerate`
+# and meshconvert passes them on (tests/tools/tetquality/degenerate.sh), but a solver deck cannot
+# hold an element of zero Jacobian, so tet2fem refuses the mesh and names the tet.
+case_tetgen_repeated_node_to_tet2fem() { tet_mesh m; sed -i 's/^2 2 3 4 5$/2 2 3 3 5/' m.ele; previous out.inp; bad 2 'm' tet2fem m -o out.inp; }
+case_tetgen_zero_volume_tet_to_tet2fem() { tet_mesh m; sed -i 's/^5 1 1 1$/5 1 1 -1/' m.node; previous out.inp; bad 2 'm' tet2fem m -o out.inp; }
+case_vtk_repeated_node_to_tet2fem() { tet_vtk in.vtk; sed -i 's/^4 0 1 2 3$/4 0 1 2 2/' in.vtk; previous out.bdf; bad 2 'in\.vtk' tet2fem in.vtk -o out.bdf; }
 case_vtk_not_tets() { tet_vtk in.vtk; sed -i 's/^10$/5/; s/^4 0 1 2 3$/3 0 1 2/; s/CELLS 1 5/CELLS 1 4/' in.vtk; bad 2 'in\.vtk.*' tetquality in.vtk; }
 case_vtk_point_count_lies() { tet_vtk in.vtk; sed -i 's/POINTS 4 double/POINTS 7 double/' in.vtk; bad 2 'in\.vtk, line [0-9]+' tetquality in.vtk; }
 case_vtk_index_out_of_range() { tet_vtk in.vtk; sed -i 's/^4 0 1 2 3$/4 0 1 2 8/' in.vtk; previous out.inp; bad 2 'in\.vtk, line [0-9]+' tet2fem in.vtk -o out.inp; }

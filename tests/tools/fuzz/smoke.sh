@@ -8,9 +8,9 @@ ls /usr/lib/llvm-*/lib/clang/*/lib/linux/libclang_rt.fuzzer-x86_64.a >/dev/null 
   skip "clang's libFuzzer runtime is not installed (libclang-rt-14-dev)"
 build="$MEDMESH_BIN/../fuzz"
 start=$(date +%s)
-# vdb and dicom have open findings (tests/fuzz/README.md): OpenVDB and GDCM allocate the sizes a
-# file states before reading them. Their corpora are replayed, not mutated, so that CI fails on
-# regressions and not on the known open findings.
+# vdb has open findings (tests/fuzz/README.md: OpenVDB leaks and allocates what a file states), and
+# dicom's campaigns are still short (GDCM, too, trusts what a file states). Their corpora are
+# replayed, not mutated, so that CI fails on regressions and not on what a long campaign must find.
 replayed="vdb dicom"
 targets=$(ls "$MEDMESH_SOURCE_DIR"/tests/fuzz/fuzz_*.cpp | sed 's|.*/fuzz_||; s|\.cpp$||' | grep -v '^support$' | grep -v '^vdb$' | grep -v '^dicom$')
 "$MEDMESH_SOURCE_DIR/scripts/fuzz" $targets --build "$build" --seconds "${MEDMESH_FUZZ_SECONDS:-5}" | tee "$WORK/fuzz.txt" ||

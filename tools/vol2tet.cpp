@@ -56,6 +56,11 @@ core::cli::Spec spec() {
               "upper bound on tet circumradius / shortest edge, at least 1")
       .list("cell-size",
             "upper bound on tet circumradii, mm (default: from --size); L=S sets it for label L, repeatable")
+      .option("grading", kDefaults.grading,
+              "growth of the cell size with the distance to the nearest tissue boundary, mm per mm, in [0, 1] "
+              "(0 = uniform): fewer tets inside big tissues, the same sizes at the boundary")
+      .option("max-cell-factor", kDefaults.max_cell_factor,
+              "graded cells stop at this multiple of the cell size, at least 1")
       .option("min-dihedral", kDefaults.min_dihedral,
               "wanted minimum dihedral angle, degrees, in [0, 60]: the sliver "
               "removal (and --exude) aim at it")
@@ -141,6 +146,8 @@ core::LabelMeshParams mesh_params(const core::cli::Args& args, const core::Volum
       p.label_cell_size[parse_label(item.substr(0, eq))] = parse_size("cell-size", item.substr(eq + 1));
     }
   }
+  p.grading = args.get<double>("grading");
+  p.max_cell_factor = args.get<double>("max-cell-factor");
   p.min_dihedral = args.get<double>("min-dihedral");
   p.max_dihedral = args.get<double>("max-dihedral");
   p.shape_passes = args.get<int>("shape-passes");
@@ -355,6 +362,8 @@ void run(const core::cli::Args& args, core::cli::Report& report) {
                                         {"cell_radius_edge", used.cell_radius_edge},
                                         {"cell_size", used.cell_size},
                                         {"label_cell_size", label_cell_size},
+                                        {"grading", used.grading},
+                                        {"max_cell_factor", used.max_cell_factor},
                                         {"min_dihedral", params.min_dihedral},
                                         {"max_dihedral", used.max_dihedral},
                                         {"surface_error", result.surface_error},

@@ -69,6 +69,8 @@ struct SizeField {
   double coarse;
   double fine;
   const std::vector<double>* per_subdomain = nullptr;  // cells: coarse size by subdomain
+  double grading = 0;                                  // cells: mm of size per voxel of depth
+  double max_factor = 1;                               // cells: graded sizes stop at this multiple
 
   FT operator()(const Point& p, const int dimension, const Domain::Index& index) const {
     double size = coarse;
@@ -77,13 +79,17 @@ struct SizeField {
         if (*subdomain > 0 && static_cast<std::size_t>(*subdomain) < per_subdomain->size())
           size = (*per_subdomain)[static_cast<std::size_t>(*subdomain)];
     }
-    if (block->is_fine.empty()) return size;
+    const bool is_graded = grading > 0 && dimension == 3 && !block->depth.empty();
+    if (block->is_fine.empty() && !is_graded) return size;
     int ijk[3];
     for (int a = 0; a < 3; ++a) {
       const double u = std::round(CGAL::to_double(p[a]) / block->spacing[static_cast<std::size_t>(a)]);
       ijk[a] = static_cast<int>(std::min(std::max(u, 0.0), double(block->size[static_cast<std::size_t>(a)] - 1)));
     }
-    return block->is_fine[voxel_offset(*block, ijk[0], ijk[1], ijk[2])] != 0 ? std::min(size, fine) : size;
+    const std::size_t at = voxel_offset(*block, ijk[0], ijk[1], ijk[2]);
+    if (!block->is_fine.empty() && block->is_fine[at] != 0) return std::min(size, fine);
+    if (is_graded) size = std::min(max_factor * size, size + grading * block->depth[at]);
+    return size;
   }
 };
 
@@ -340,8 +346,12 @@ CgalMesh cgal_mesh_labels(const LabelBlock& block, const CgalCriteria& criteria,
         params::p_rng = &random);
     const SizeField facet_size{&block, criteria.facet_size, criteria.fine_facet_size};
     const SizeField facet_distance{&block, criteria.facet_distance, criteria.fine_facet_distance};
-    const SizeField cell_size{&block, criteria.cell_size.empty() ? 0.0 : criteria.cell_size[0], criteria.fine_cell_size,
-                              &criteria.cell_size};
+    const SizeField cell_size{&block,
+                              criteria.cell_size.empty() ? 0.0 : criteria.cell_size[0],
+                              criteria.fine_cell_size,
+                              &criteria.cell_size,
+                              criteria.grading,
+                              criteria.max_cell_factor};
     const Criteria mesh_criteria(params::facet_angle = criteria.facet_angle, params::facet_size = facet_size,
                                  params::facet_distance = facet_distance,
                                  params::cell_radius_edge_ratio = criteria.cell_radius_edge,

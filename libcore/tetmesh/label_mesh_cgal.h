@@ -23,6 +23,9 @@ struct LabelBlock {
   std::vector<std::uint8_t> subdomain;
   //! 1 where parts are thin (local thickness field), 0 elsewhere; empty = nowhere thin.
   std::vector<std::uint8_t> is_fine;
+  //! Distance of each voxel to the nearest voxel on a boundary of the labels, whole voxels, at most
+  //! 255; empty = cells are not graded.
+  std::vector<std::uint8_t> depth;
 };
 
 //! Mesh_3 criteria, millimetres and degrees. Cells of subdomain s get cell_size[s] (index 0 unused);
@@ -36,6 +39,10 @@ struct CgalCriteria {
   double fine_facet_size = 1;
   double fine_facet_distance = 0.25;
   double fine_cell_size = 1;
+  //! Cells deeper inside get larger: cell_size + grading * LabelBlock::depth (grading in mm per voxel of
+  //! depth), at most max_cell_factor * cell_size; 0 = uniform.
+  double grading = 0;
+  double max_cell_factor = 1;
   double relative_error_bound = 1e-6;  //!< of the block's half diagonal, for surface points
   //! Rounds of the voxel check after the refinement: two 6-neighbour voxels of different subdomains
   //! whose centres the mesh does not put in their own subdomains have a piece of surface between

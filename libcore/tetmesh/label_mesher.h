@@ -41,6 +41,11 @@ struct LabelMeshParams {
   double cell_radius_edge = 1.35;
   double cell_size = 0;                            //!< upper bound on tet circumradii, mm; 0 = from size
   std::map<std::int32_t, double> label_cell_size;  //!< per-label cell_size, mm
+  //! Growth of the cell size with the distance to the nearest boundary of the labels, mm per mm, in
+  //! [0, 1] (0 = uniform): cell_size + grading * distance, at most max_cell_factor times cell_size.
+  //! Boundary sizes stay; the inside of big tissues gets fewer, larger tets.
+  double grading = 0;
+  double max_cell_factor = 4;  //!< graded cells stop at this multiple of their cell size, >= 1
   //! At most this many tets (0 = no bound): every size is coarsened by one factor until it fits.
   std::size_t max_tets = 0;
   double min_dihedral = 30;  //!< wanted minimum dihedral angle, degrees, in [0, 60]: the sliver removal aims at it
@@ -116,6 +121,7 @@ struct MeshTry {
 struct MeshCriteria {
   double size = 0;  //!< element size in voxels, after any coarsening
   double facet_angle = 0, facet_size = 0, facet_distance = 0, cell_radius_edge = 0, cell_size = 0;
+  double grading = 0, max_cell_factor = 1;  //!< cell size growth, mm per mm of depth, and its limit
   std::map<std::int32_t, double> label_cell_size;
   double min_dihedral = 0, max_dihedral = 0;  //!< the range the sliver removal aimed at
 };

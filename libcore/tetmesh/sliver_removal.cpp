@@ -765,15 +765,19 @@ class Improver {
     centroid = (1 / static_cast<double>(neighbours)) * centroid;
     const Vec3 odt = (1 / weight) * sum;
     const double floor = std::min(old_min, options_.target);
+    // A sliding vertex moves in the patch's tangent plane at x, then back onto the patch.
+    Vec3 normal;
+    double reach = kInfinity;
+    if (kind == Kind::sliding) {
+      normal = vertex_normal(vi, x);
+      for (const int t : star)
+        for (const int w : tets_[static_cast<std::size_t>(t)])
+          if (w != vi) reach = std::min(reach, norm(point(w) - x));
+    }
     for (const auto& [goal, step] : {std::pair<Vec3, double>{odt, 1.0}, {odt, 0.5}, {centroid, 1.0}, {centroid, 0.5}}) {
       Vec3 y = x + step * (goal - x);
       if (kind == Kind::sliding) {
-        const Vec3 normal = vertex_normal(vi, x);
         y = y - dot(y - x, normal) * normal;
-        double reach = kInfinity;
-        for (const int t : star)
-          for (const int w : tets_[static_cast<std::size_t>(t)])
-            if (w != vi) reach = std::min(reach, norm(point(w) - x));
         if (!project(vi, y, normal, 0.5 * reach, y)) continue;
       }
       if (star_quality(vi, y, floor - kMinGain) < floor) continue;

@@ -6,7 +6,6 @@
 
 namespace core::label_stages {
 
-
 void assemble(const BestTry& best, const Selection& s, LabelMeshResult& result) {
   TetMesh& mesh = result.mesh;
   mesh = TetMesh{};

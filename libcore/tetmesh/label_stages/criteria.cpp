@@ -21,6 +21,8 @@ MeshCriteria resolve_criteria(const LabelMeshParams& p, double voxel, double sca
   c.cell_radius_edge = p.cell_radius_edge;
   c.cell_size = (p.cell_size > 0 ? p.cell_size : kCellSizePerSize * p.size * voxel) * scale;
   for (const auto& [label, size] : p.label_cell_size) c.label_cell_size[label] = size * scale;
+  c.grading = p.grading;
+  c.max_cell_factor = p.max_cell_factor;
   return c;
 }
 
@@ -43,6 +45,8 @@ detail::CgalCriteria cgal_criteria(const MeshCriteria& m, const Selection& s, do
     criteria.fine_facet_distance = m.facet_distance;
     criteria.fine_cell_size = m.cell_size;
   }
+  criteria.grading = m.grading * std::min({b.spacing[0], b.spacing[1], b.spacing[2]});  // depth is in voxels
+  criteria.max_cell_factor = m.max_cell_factor;
   double diagonal = 0;
   for (std::size_t a = 0; a < 3; ++a) diagonal += std::pow((b.size[a] - 1) * b.spacing[a], 2);
   criteria.relative_error_bound = 2 * surface_error / std::sqrt(diagonal);  // CGAL's is of the half diagonal

@@ -34,6 +34,9 @@ void check_label_mesh_params(const LabelMeshParams& p) {
   for (const auto& [label, size] : p.label_cell_size)
     check_range(size > 0 && std::isfinite(size), "cell size of label " + std::to_string(label) +
                                                      " must be a positive number of millimetres, got " + number(size));
+  check_range(p.grading >= 0 && p.grading <= 1, "grading must be in [0, 1], got " + number(p.grading));
+  check_range(p.max_cell_factor >= 1 && std::isfinite(p.max_cell_factor),
+              "maximum cell factor must be at least 1, got " + number(p.max_cell_factor));
   check_range(p.facet_angle > 0 && p.facet_angle <= 30,
               "facet angle must be in (0, 30] degrees, got " + number(p.facet_angle));
   check_range(p.cell_radius_edge >= 1 && std::isfinite(p.cell_radius_edge),

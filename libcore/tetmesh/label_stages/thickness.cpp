@@ -2,6 +2,10 @@
 
 #include "libcore/tetmesh/label_stages/thickness.h"
 
+#include <algorithm>
+#include <cmath>
+
+#include "libcore/util/parallel_for.h"
 #include "libcore/volume/distance_transform.h"
 
 namespace core::label_stages {
@@ -38,20 +42,37 @@ ThinParts find_thin_parts(LabelBlock& b, Components& c, std::size_t n_subdomains
     const auto k = static_cast<std::size_t>(c.id[n]);
     if (to_boundary[n] > c.depth[k]) c.depth[k] = to_boundary[n], c.deepest[k] = n;
   }
+  if (params.grading > 0) {
+    b.depth.resize(b.subdomain.size());
+    for (std::size_t n = 0; n < b.subdomain.size(); ++n)
+      b.depth[n] =
+          static_cast<std::uint8_t>(std::min(255.0, std::floor(std::sqrt(static_cast<double>(to_boundary[n])))));
+  }
   ThinParts thin;
   thin.per_subdomain.assign(n_subdomains, 0);
   if (!params.thin_sizing) return thin;
-  std::vector<std::uint8_t> is_interior(b.subdomain.size(), 0);
-  for (std::size_t n = 0; n < b.subdomain.size(); ++n) is_interior[n] = b.subdomain[n] != 0 && !is_boundary[n];
-  const std::vector<std::int32_t> to_interior = squared_distances(is_interior, b.size, params.threads);
+  // Farther than sqrt(3) from every interior voxel = no interior voxel in the 3x3x3 cube around it
+  // (squared distances 0-3 are exactly its offsets): a look at 27 voxels, not a distance transform.
+  const std::size_t sy = static_cast<std::size_t>(b.size[0]), sz = sy * static_cast<std::size_t>(b.size[1]);
+  const auto is_interior = [&b, &is_boundary](std::size_t m) { return b.subdomain[m] != 0 && !is_boundary[m]; };
   std::vector<std::uint8_t>& is_thin = thin.is_thin;
   is_thin.assign(b.subdomain.size(), 0);
-  for (std::size_t n = 0; n < b.subdomain.size(); ++n) is_thin[n] = b.subdomain[n] != 0 && to_interior[n] > 3;
+  parallel_for(b.subdomain.size(), params.threads, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t n = begin; n < end; ++n) {
+      if (b.subdomain[n] == 0 || is_interior(n)) continue;  // labelled voxels lie inside the margin
+      bool is_near_interior = false;
+      for (int dk = -1; dk <= 1 && !is_near_interior; ++dk)
+        for (int dj = -1; dj <= 1 && !is_near_interior; ++dj)
+          for (int di = -1; di <= 1 && !is_near_interior; ++di)
+            is_near_interior = is_interior(n + static_cast<std::size_t>(di) + static_cast<std::size_t>(dj) * sy +
+                                           static_cast<std::size_t>(dk) * sz);
+      is_thin[n] = is_near_interior ? 0 : 1;
+    }
+  });
   // Scattered thin voxels are the staircase of a segmentation's surface, not sheets or vessels:
   // only thin parts of at least min_thin_part voxels (6-connected) get the finer sizes, which
   // would otherwise multiply the tets of every tissue.
   std::vector<std::size_t> part, stack;
-  const std::size_t sy = static_cast<std::size_t>(b.size[0]), sz = sy * static_cast<std::size_t>(b.size[1]);
   for (std::size_t start = 0; start < is_thin.size(); ++start) {
     if (is_thin[start] != 1) continue;
     part.clear();
@@ -74,9 +95,19 @@ ThinParts find_thin_parts(LabelBlock& b, Components& c, std::size_t n_subdomains
   if (thin.voxels > 0) {
     // Sizes are looked up at the nearest voxel of points on and near the surface: the fine region
     // reaches two voxels around the thin parts, into their neighbours and the background.
-    const std::vector<std::int32_t> to_thin = squared_distances(is_thin, b.size, params.threads);
+    // Within squared distance 4 of a thin voxel: the 33 offsets of that ball around each (thin voxels
+    // are labelled, two or more voxels inside the block's faces).
     b.is_fine.assign(b.subdomain.size(), 0);
-    for (std::size_t n = 0; n < b.subdomain.size(); ++n) b.is_fine[n] = to_thin[n] <= 4;
+    std::vector<std::size_t> ball;
+    for (int dk = -2; dk <= 2; ++dk)
+      for (int dj = -2; dj <= 2; ++dj)
+        for (int di = -2; di <= 2; ++di)
+          if (di * di + dj * dj + dk * dk <= 4)
+            ball.push_back(static_cast<std::size_t>(di) + static_cast<std::size_t>(dj) * sy +
+                           static_cast<std::size_t>(dk) * sz);
+    for (std::size_t n = 0; n < is_thin.size(); ++n)
+      if (is_thin[n])
+        for (const std::size_t d : ball) b.is_fine[n + d] = 1;
   }
   return thin;
 }

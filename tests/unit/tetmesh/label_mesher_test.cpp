@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "libcore/errors.h"
@@ -25,11 +26,12 @@ core::detail::LabelBlock block_of(std::array<int, 3> size, std::vector<std::uint
 TEST(SubdomainAt, VoxelCentresGiveTheirLabel) {
   // 3 x 3 x 3, label = 1 + (i + j + k) % 2 inside, corners included
   std::vector<std::uint8_t> v(27);
-  for (int n = 0; n < 27; ++n) v[static_cast<std::size_t>(n)] = static_cast<std::uint8_t>(1 + (n % 3 + n / 3 % 3 + n / 9) % 2);
+  for (int n = 0; n < 27; ++n)
+    v[static_cast<std::size_t>(n)] = static_cast<std::uint8_t>(1 + (n % 3 + n / 3 % 3 + n / 9) % 2);
   const auto b = block_of({3, 3, 3}, v);
   EXPECT_EQ(core::detail::subdomain_at(b, {1, 1, 1}), 1 + 3 % 2);
   EXPECT_EQ(core::detail::subdomain_at(b, {0.0, 0.0, 0.0}), 1);
-  EXPECT_EQ(core::detail::subdomain_at(b, {0.1, 0.0, 0.0}), 1);   // 0.9 of label 1 against 0.1 of label 2
+  EXPECT_EQ(core::detail::subdomain_at(b, {0.1, 0.0, 0.0}), 1);  // 0.9 of label 1 against 0.1 of label 2
   EXPECT_EQ(core::detail::subdomain_at(b, {0.6, 0.0, 0.0}), 2);
 }
 
@@ -67,9 +69,8 @@ core::LabelMeshParams fast_params() {
 }
 
 core::Volume ball(const core::GridGeometry& g, double r, std::int32_t value) {
-  return test::label_volume(g, [&](int i, int j, int k) {
-    return std::hypot(i - 5.3, j - 5.1, k - 4.8) <= r ? value : 0;
-  });
+  return test::label_volume(
+      g, [&](int i, int j, int k) { return std::hypot(i - 5.3, j - 5.1, k - 4.8) <= r ? value : 0; });
 }
 
 double total_volume(const core::TetMesh& m) {
@@ -155,6 +156,44 @@ TEST(MeshLabels, ThinSheetIsFoundThinAndBlobIsNot) {
   EXPECT_GT(r.labels[0].volume, 0.5 * r.labels[0].voxel_volume);
 }
 
+// Cells grow with the distance to the boundary: fewer tets inside a big ball, the same surface
+// sampling and volume, and the largest cells deep inside, not at the surface.
+TEST(MeshLabels, GradedCellsThinOutTheInsideOnly) {
+  const core::Volume v = test::label_volume(test::geometry_of({30, 30, 30}), [](int i, int j, int k) {
+    return std::hypot(i - 14.6, j - 15.2, k - 14.9) <= 11.5 ? 3 : 0;
+  });
+  core::LabelMeshParams p = fast_params();
+  p.cell_size = 1.5;
+  const auto uniform = core::mesh_labels(v, p, "ball");
+  p.grading = 0.5;
+  const auto graded = core::mesh_labels(v, p, "ball");
+  EXPECT_EQ(graded.criteria.grading, 0.5);
+  EXPECT_LT(graded.mesh.n_tets(), 0.8 * static_cast<double>(uniform.mesh.n_tets()));
+  EXPECT_NEAR(static_cast<double>(graded.boundary.n_triangles()), static_cast<double>(uniform.boundary.n_triangles()),
+              0.1 * static_cast<double>(uniform.boundary.n_triangles()));
+  EXPECT_NEAR(total_volume(graded.mesh), total_volume(uniform.mesh), 0.01 * total_volume(uniform.mesh));
+  EXPECT_EQ(core::measure_quality(graded.mesh).inverted, 0u);
+  // The longest edge of a tet by its centroid's distance from the centre: inside (< 5 mm) they are
+  // longer than any tet's near the surface (> 9 mm) in the uniform mesh.
+  const auto longest = [](const core::TetMesh& m, double lo, double hi) {
+    double best = 0;
+    for (const auto& t : m.tets) {
+      core::Vec3 c;
+      for (const int q : t) c = c + 0.25 * m.points[static_cast<std::size_t>(q)];
+      const double r = core::norm(c - core::Vec3{14.6, 15.2, 14.9});
+      if (r < lo || r > hi) continue;
+      for (int a = 0; a < 4; ++a)
+        for (int b = a + 1; b < 4; ++b)
+          best = std::max(best, core::norm(m.points[static_cast<std::size_t>(t[static_cast<std::size_t>(a)])] -
+                                           m.points[static_cast<std::size_t>(t[static_cast<std::size_t>(b)])]));
+    }
+    return best;
+  };
+  EXPECT_GT(longest(graded.mesh, 0, 5), 1.2 * longest(uniform.mesh, 0, 5));
+  p.grading = 1.5;
+  EXPECT_THROW(core::mesh_labels(v, p, "ball"), core::UsageError);
+}
+
 TEST(MeshLabels, BadInput) {
   const core::Volume v = ball(test::geometry_of({11, 11, 10}), 3.5, 7);
   core::LabelMeshParams p = fast_params();
@@ -174,7 +213,8 @@ TEST(MeshLabels, BadInput) {
   p = fast_params();
   p.facet_distance = -1;
   EXPECT_THROW(core::mesh_labels(v, p, "ball.vdb"), core::UsageError);
-  const core::Volume image = test::image_volume(test::geometry_of({4, 4, 4}), [](int i, int, int) { return static_cast<float>(i) * 10.0f; });
+  const core::Volume image =
+      test::image_volume(test::geometry_of({4, 4, 4}), [](int i, int, int) { return static_cast<float>(i) * 10.0f; });
   EXPECT_THROW(core::mesh_labels(image, fast_params(), "ct.vdb"), core::InputError);
 }
 

@@ -81,6 +81,7 @@ core::TetMesh read_tet_mesh(const std::string& path, std::vector<CellField>* fie
   const std::string ext = extension_of(path);
   TetgenReadOptions tetgen;
   tetgen.with_faces = options.with_faces;
+  tetgen.threads = options.threads;
   if (ext == ".ele" || ext == ".node" || ext == ".face") return read_tetgen_mesh(path, tetgen);
   for (const auto& format : tet_formats())
     if (ext == format.extension) return format.read_file(path, fields);

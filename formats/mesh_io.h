@@ -18,6 +18,7 @@ namespace formats {
 
 struct TetReadOptions {
   bool with_faces = true;  //!< TetGen: read BASE.face (false when the caller computes its own faces)
+  int threads = 1;         //!< TetGen: 2 or more parse BASE.node beside BASE.ele
 };
 
 //! \param fields when set, receives the per-tet cell arrays of VTK inputs (TetGen inputs give none)

@@ -10,11 +10,14 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <exception>
 #include <initializer_list>
 #include <istream>
+#include <optional>
 #include <ostream>
 #include <string_view>
 #include <system_error>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -507,7 +510,8 @@ std::array<int, 6> to_tetgen_edge_order(const std::array<int, 6>& ours) {
   return tetgen;
 }
 
-void parse_ele_text(TextReader& reader, int base, core::TetMesh& mesh) {
+// `n_nodes`: the nodes the .node file holds (its indices are checked against them).
+void parse_ele_text(TextReader& reader, int base, std::int64_t n_nodes, core::TetMesh& mesh) {
   const Subject header_subject{"the .ele header"};
   const Layout header_layout{3, 3, "tets, nodes per tet, attributes"};
   expect_header(reader, header_subject, header_layout);
@@ -522,7 +526,6 @@ void parse_ele_text(TextReader& reader, int base, core::TetMesh& mesh) {
   const std::size_t room = reservable(reader, count, 2 * n_fields);
   const Layout layout{n_fields, n_fields,
                       "index, " + std::to_string(corners) + " nodes, " + count_of(n_attributes, "attribute")};
-  const auto n_nodes = static_cast<std::int64_t>(mesh.points.size());
   const std::string nodes_source = ".node file";
   std::vector<std::array<int, 4>> tets;
   std::vector<std::array<int, 6>> midside;
@@ -916,7 +919,7 @@ void read_tetgen_node(std::istream& in, const std::string& name, core::TetMesh& 
 void read_tetgen_ele(std::istream& in, const std::string& name, int first_index, core::TetMesh& mesh) {
   StreamSource source(in, name);
   TextReader reader(source, name);
-  parse_ele_text(reader, first_index, mesh);
+  parse_ele_text(reader, first_index, static_cast<std::int64_t>(mesh.points.size()), mesh);
 }
 
 void read_tetgen_face(std::istream& in, const std::string& name, int first_index, core::TetMesh& mesh) {
@@ -924,6 +927,39 @@ void read_tetgen_face(std::istream& in, const std::string& name, int first_index
   TextReader reader(source, name);
   parse_face_text(reader, first_index, mesh);
 }
+
+namespace {
+
+struct NodeFileStart {
+  int count = 0;  // nodes the header announces
+  int base = 1;   // the first node's index (1 when there are none)
+};
+
+// The .node file's header and first index, so that the .ele can be parsed beside it; none when the
+// file is not well-formed that far (parsed in turn, it then says why).
+std::optional<NodeFileStart> peek_node_file(const std::string& path) {
+  try {
+    FileSource source;
+    source.open(path, ".node file");
+    TextReader reader(source, path);
+    NodeFileStart start;
+    start.count = read_node_header(reader, "the .node header").count;
+    if (start.count > 0) {
+      expect_record(reader, 0, start.count, "node");
+      const Subject subject{"node", 1};
+      const Layout layout{1, INT_MAX, "index"};
+      Record record(reader, subject, layout);
+      const std::int64_t index = record.integer();
+      if (index != 0 && index != 1) return std::nullopt;
+      start.base = static_cast<int>(index);
+    }
+    return start;
+  } catch (const core::Error&) {
+    return std::nullopt;
+  }
+}
+
+}  // namespace
 
 core::TetMesh read_tetgen_mesh(const std::string& path, const TetgenReadOptions& options) {
   const std::string base = strip_suffix(path, {".node", ".ele", ".face"});
@@ -934,15 +970,40 @@ core::TetMesh read_tetgen_mesh(const std::string& path, const TetgenReadOptions&
 
   core::TetMesh mesh;
   int first_index = 1;
-  {
-    TextReader reader(node_source, base + ".node");
-    NodeList nodes = parse_node_file(reader);
+  const std::optional<NodeFileStart> start =
+      options.threads > 1 ? peek_node_file(base + ".node") : std::optional<NodeFileStart>();
+  if (start) {
+    // The .node on a thread of its own beside the .ele; a .node error comes first, as in turn.
+    NodeList nodes;
+    std::exception_ptr node_error, ele_error;
+    std::thread node_thread([&] {
+      try {
+        TextReader reader(node_source, base + ".node");
+        nodes = parse_node_file(reader);
+      } catch (...) {
+        node_error = std::current_exception();
+      }
+    });
+    try {
+      TextReader reader(ele_source, base + ".ele");
+      parse_ele_text(reader, start->base, start->count, mesh);
+    } catch (...) {
+      ele_error = std::current_exception();
+    }
+    node_thread.join();
+    if (node_error) std::rethrow_exception(node_error);
+    if (ele_error) std::rethrow_exception(ele_error);
     first_index = nodes.first_index;
     move_nodes(nodes, mesh);
-  }
-  {
+  } else {
+    {
+      TextReader reader(node_source, base + ".node");
+      NodeList nodes = parse_node_file(reader);
+      first_index = nodes.first_index;
+      move_nodes(nodes, mesh);
+    }
     TextReader reader(ele_source, base + ".ele");
-    parse_ele_text(reader, first_index, mesh);
+    parse_ele_text(reader, first_index, static_cast<std::int64_t>(mesh.points.size()), mesh);
   }
   FileSource face_source;
   if (options.with_faces && face_source.open(base + ".face", ".face file", /*is_optional=*/true)) {

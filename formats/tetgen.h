@@ -26,6 +26,7 @@ struct TetgenWriteOptions {
 
 struct TetgenReadOptions {
   bool with_faces = true;  //!< read BASE.face when it exists (a solver deck computes its own faces)
+  int threads = 1;         //!< 2 or more: BASE.node is parsed on a thread of its own beside BASE.ele
 };
 
 //! \brief Reads a TetGen mesh: BASE.node and BASE.ele, and BASE.face when that file exists.

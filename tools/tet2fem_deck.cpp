@@ -219,6 +219,7 @@ void run(const core::cli::Args& args, core::cli::Report& report, ImageStepFactor
   // A deck's surfaces come from the model's own face pass: a TetGen mesh's .face is not read.
   formats::TetReadOptions read;
   read.with_faces = !writer->needs_model;
+  read.threads = args.threads();
   core::TetMesh mesh = formats::read_tet_mesh(args.input(), nullptr, read);
   if (mesh.tets.empty()) throw core::InputError("mesh has no tetrahedra", {args.input()});
   check_no_zero_volume_tets(mesh, args.input());

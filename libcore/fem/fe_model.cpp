@@ -171,10 +171,10 @@ void assign_materials(const TetMesh& mesh, const ModelSpec& spec, FeModel& model
 }
 
 // Boundary pieces: faces joined through shared corners (a union-find over points); none when the
-// boundary is one piece. `areas` are the boundary's face areas; `parent` and `piece_of` are per
-// point, -1 outside any call.
+// boundary is one piece. `areas` are the boundary's face areas; `parent` is per point, -1 outside
+// any call.
 std::vector<FaceSet> split_pieces(const TetMesh& mesh, const FaceSet& boundary, const std::vector<double>& areas,
-                                  std::vector<std::int32_t>& parent, std::vector<std::int32_t>& piece_of) {
+                                  std::vector<std::int32_t>& parent) {
   auto find = [&parent](std::int32_t v) {
     while (parent[v] != v) v = parent[v] = parent[parent[v]];
     return v;
@@ -191,17 +191,21 @@ std::vector<FaceSet> split_pieces(const TetMesh& mesh, const FaceSet& boundary, 
       if (x != y) parent[std::max(x, y)] = std::min(x, y);
     }
   }
-  // Each face's piece, numbered in order of first faces; pieces are then filled at their sizes.
+  // Each face's root, then its piece, numbered in order of first faces: with every root found, a
+  // root's parent entry can hold its piece, as -2 - piece. Pieces are then filled at their sizes.
   std::vector<std::int32_t> piece_of_face(boundary.faces.size());
-  std::vector<std::size_t> sizes;
   for (std::size_t i = 0; i < boundary.faces.size(); ++i) {
     const FaceRef f = boundary.faces[i];
-    const auto root = find(mesh.tets[f.element][kAbaqusTetFaces[f.face][0]]);
-    if (piece_of[root] < 0) piece_of[root] = static_cast<std::int32_t>(sizes.size()), sizes.push_back(0);
-    piece_of_face[i] = piece_of[root];
-    ++sizes[piece_of[root]];
+    piece_of_face[i] = find(mesh.tets[f.element][kAbaqusTetFaces[f.face][0]]);
   }
-  for (const auto v : touched) parent[v] = piece_of[v] = -1;
+  std::vector<std::size_t> sizes;
+  for (auto& piece : piece_of_face) {
+    std::int32_t& root = parent[piece];
+    if (root >= 0) root = -2 - static_cast<std::int32_t>(sizes.size()), sizes.push_back(0);
+    piece = -2 - root;
+    ++sizes[piece];
+  }
+  for (const auto v : touched) parent[v] = -1;
   if (sizes.size() < 2) return {};  // one piece: the boundary itself
   std::vector<FaceSet> pieces(sizes.size());
   for (std::size_t k = 0; k < sizes.size(); ++k) {
@@ -398,7 +402,7 @@ FaceRef face_of(std::uint32_t record) {
 }
 
 // Each region's outer boundary, then its pieces when it has several: regions side by side, each
-// worker with its own union-find arrays (per point, -1 outside a call).
+// worker with its own union-find array (per point, -1 outside a call).
 void add_boundaries(const TetMesh& mesh, FeModel& model, std::vector<KeptFaces>& kept, int threads) {
   const std::size_t n_regions = model.regions.size();
   std::vector<std::vector<std::uint32_t>> outer(n_regions);
@@ -412,10 +416,7 @@ void add_boundaries(const TetMesh& mesh, FeModel& model, std::vector<KeptFaces>&
     for (const auto record : k.outer) outer[model.element_region[record / 4]].push_back(record);
     k.outer = std::vector<std::uint32_t>();
   }
-  struct UnionFind {
-    std::vector<std::int32_t> parent, piece_of;
-  };
-  std::vector<UnionFind> scratch(parallel_task_workers(n_regions, threads));
+  std::vector<std::vector<std::int32_t>> parents(parallel_task_workers(n_regions, threads));
   std::vector<std::vector<FaceSet>> sets(n_regions);
   parallel_tasks(n_regions, threads, [&](std::size_t r, std::size_t worker) {
     if (outer[r].empty()) return;
@@ -431,9 +432,9 @@ void add_boundaries(const TetMesh& mesh, FeModel& model, std::vector<KeptFaces>&
       all.area += areas.back();
     }
     outer[r] = std::vector<std::uint32_t>();
-    UnionFind& uf = scratch[worker];
-    if (uf.parent.empty()) uf.parent.assign(mesh.n_points(), -1), uf.piece_of.assign(mesh.n_points(), -1);
-    std::vector<FaceSet> pieces = split_pieces(mesh, all, areas, uf.parent, uf.piece_of);
+    std::vector<std::int32_t>& parent = parents[worker];
+    if (parent.empty()) parent.assign(mesh.n_points(), -1);
+    std::vector<FaceSet> pieces = split_pieces(mesh, all, areas, parent);
     sets[r].push_back(std::move(all));
     if (pieces.size() > 1)
       for (std::size_t k = 0; k < pieces.size(); ++k) {

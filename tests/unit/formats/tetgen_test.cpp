@@ -462,6 +462,46 @@ TEST(TetgenErrors, ErrorsInFilesNameTheFileAndLine) {
                      "file ends after 1 of 8 nodes");
 }
 
+// With threads the .node is parsed beside the .ele (its base and count peeked first): the same mesh,
+// and the same error (the .node's first when both files have one), as when parsed in turn.
+TEST(TetgenRead, NodeFileBesideTheEleGivesTheSameMeshOrError) {
+  const std::string zero_based = "2 3 0 0\n0 0 0 0\n1 1 0 0\n";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {cube_node, "2 4 1\n1 1 2 3 4 7\n2 5 6 7 8 -2.5\n"},
+      {cube_node, "0 4 0\n"},
+      {"0 3 0 0\n", "0 4 0\n"},
+      {"8 3 0 0\n0 0 0 0\n1 1 0 0\n2 1 1 0\n3 0 1 0\n4 0 0 1\n5 1 0 1\n6 1 1 1\n7 0 1 1\n", "1 4 0\n0 0 1 2 7\n"},
+      {cube_node, "2 4 0\n1 1 2 3 4\n2 1 2 3 9\n"},  // .ele: a node beyond the count
+      {zero_based, "1 4 0\n0 0 1 1 2\n"},            // .ele: node 2 of a base-0 file of 2
+      {"8 3 0 0\n1 0 0 0\n", "1 4 0\n1 1 2 3 4\n"},  // .node: truncated
+      {"8 3 0 0\n1 0 0 0\n", "1 4 0\n1 1 2 3 x\n"},  // both: the .node's error
+      {"8 3 0 0\n2 0 0 0\n", "1 4 0\n1 1 2 3 4\n"},  // .node: a first index of 2 (no peek)
+      {"8 two 0 0\n", "1 4 0\n1 1 2 3 4\n"},         // .node: a bad header (no peek)
+      {cube_node, "1 4\n"},                          // .ele: a bad header
+  };
+  test::TempDir dir;
+  int n_errors = 0;
+  for (const auto& [node, ele] : cases) {
+    test::write_file(dir.file("m.node"), node);
+    test::write_file(dir.file("m.ele"), ele);
+    std::string errors[2];
+    core::TetMesh meshes[2];
+    for (const int threads : {1, 2}) {
+      formats::TetgenReadOptions options;
+      options.threads = threads;
+      try {
+        meshes[threads - 1] = formats::read_tetgen_mesh(dir.file("m"), options);
+      } catch (const core::ParseError& e) {
+        errors[threads - 1] = e.message();
+      }
+    }
+    EXPECT_EQ(errors[1], errors[0]) << node << ele;
+    if (errors[0].empty()) expect_same_mesh(meshes[1], meshes[0]);
+    n_errors += errors[0].empty() ? 0 : 1;
+  }
+  EXPECT_EQ(n_errors, 7);
+}
+
 TEST(TetgenErrors, HeadersWithWrongFieldCounts) {
   expect_node_error("8 3 0\n1 0 0 0\n", 1,
                     "expected 4 fields for the .node header (points, dimension, attributes, markers), got 3");

@@ -50,6 +50,7 @@
 
 #include "formats/dicom_check_detail.h"
 #include "formats/text_detail.h"
+#include "formats/voxel_data.h"
 #include "libcore/errors.h"
 #include "libcore/io/log.h"
 #include "libcore/volume/dense_block.h"
@@ -294,6 +295,7 @@ struct Header {
   unsigned rows = 0, columns = 0, frame_count = 1, samples = 1;
   bool is_mosaic = false;  //!< ImageType holds MOSAIC: Siemens slices tiled in one image
   unsigned bits_allocated = 0, bits_stored = 0, high_bit = 0;  //!< 0: absent
+  bool is_signed_pixels = false;  //!< PixelRepresentation 1
   double instance = 0;            //!< InstanceNumber, a tie-break only
   double slice_step = 0;          //!< SpacingBetweenSlices, else SliceThickness (mm); 0: neither
   double max_fractional = 255;    //!< SEG FRACTIONAL: MaximumFractionalValue
@@ -503,6 +505,7 @@ std::optional<Header> read_header(const std::string& path) {
   h.bits_allocated = ushort(ds, kBitsAllocated).value_or(0);
   h.bits_stored = ushort(ds, kBitsStored).value_or(0);
   h.high_bit = ushort(ds, kHighBit).value_or(0);
+  h.is_signed_pixels = ushort(ds, kPixelRepresentation).value_or(0) == 1;
   h.instance = first_number(ds, kInstanceNumber).value_or(0);
   h.max_fractional = first_number(ds, kMaximumFractionalValue).value_or(255);
   const double frames = first_number(ds, kNumberOfFrames).value_or(1);
@@ -1338,6 +1341,30 @@ DicomScan scan_dicom(const std::vector<std::string>& inputs) {
   return scan;
 }
 
+//! The type the image is stored in: what the declared stored values (BitsStored, PixelRepresentation)
+//! become under every frame's rescaling (formats::detail::image_value_type); the volume widens by
+//! itself should a value not fit.
+core::ValueType image_value_type(const std::vector<Header>& headers, const std::vector<Frame>& frames,
+                                 const DicomReadOptions& options) {
+  core::ValueType type = core::ValueType::uint8;
+  for (const Header& h : headers)
+    if (h.has_float_pixels || h.bits_stored == 0 || h.bits_stored > 32) return core::ValueType::float32;
+  for (const Frame& f : frames) {
+    const Header& h = headers[f.file];
+    const double span = std::ldexp(1.0, static_cast<int>(h.bits_stored));
+    const double low = h.is_signed_pixels ? -span / 2 : 0, high = h.is_signed_pixels ? span / 2 - 1 : span - 1;
+    const core::ValueType frame_type = detail::image_value_type(low, high, f.slope, f.intercept, options.is_float_image);
+    if (frame_type == core::ValueType::float32) return frame_type;
+    // The narrowest type that holds both (uint8 fits the others; int16 and uint16 need int16's guess).
+    if (core::holds(frame_type, type)) {
+      type = frame_type;
+    } else if (!core::holds(type, frame_type)) {
+      type = core::ValueType::int16;
+    }
+  }
+  return type;
+}
+
 core::Volume read_dicom_volume(const DicomScan& scan, int index, const DicomReadOptions& options) {
   silence_gdcm();
   if (index < 1 || index > static_cast<int>(scan.files.size()) || scan.files[index - 1].empty())
@@ -1363,7 +1390,8 @@ core::Volume read_dicom_volume(const DicomScan& scan, int index, const DicomRead
   std::vector<std::vector<std::size_t>> frames_of(static_cast<std::size_t>(g.size[2]));
   for (std::size_t f = 0; f < frames.size(); ++f)
     if (layout.slice[f] >= 0) frames_of[static_cast<std::size_t>(layout.slice[f])].push_back(f);
-  core::VolumeBuilder builder(g, is_seg ? core::VolumeKind::labels : core::VolumeKind::image);
+  core::VolumeBuilder builder(g, is_seg ? core::VolumeKind::labels : core::VolumeKind::image,
+                              is_seg ? core::ValueType::int32 : image_value_type(headers, frames, options));
   Decoder decoder(headers, frames);
   const std::size_t plane = static_cast<std::size_t>(g.size[0]) * static_cast<std::size_t>(g.size[1]);
   core::BlockValues<float> image;

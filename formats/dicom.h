@@ -21,7 +21,7 @@ namespace formats {
 
 //! What --list shows of one series: nothing that identifies the patient.
 struct DicomSeriesInfo {
-  int index = 0;  //!< 1-based position in the scan, stable for the same inputs (series sorted by UID)
+  int index = 0;            //!< 1-based position in the scan, stable for the same inputs (series sorted by UID)
   std::string uid;          //!< SeriesInstanceUID
   std::string modality;     //!< CT, MR, SEG...
   std::string description;  //!< SeriesDescription
@@ -51,6 +51,9 @@ struct DicomReadOptions {
   bool is_strict = false;             //!< uneven spacing, missing or duplicated slices are errors
   std::vector<std::string> keep_phi;  //!< attribute keywords the user asked to keep (--keep-phi), e.g. "PatientID"
   std::size_t max_voxels = std::size_t(1) << 31;  //!< refuse larger volumes before allocating
+  //! Images as float32. Otherwise integer pixels with a whole rescaling (most CT and MR) keep an
+  //! integer type (core::ValueType) of the stored values' width after rescaling.
+  bool is_float_image = false;
 };
 
 //! Reads series `index` (1-based, as DicomSeriesInfo::index) of `scan` into an `image` volume

@@ -200,6 +200,7 @@ core::Volume read_metaimage_volume(const std::string& path, const VolumeReadOpti
   }
   detail::Conversion conversion;
   conversion.kind = options.kind;
+  conversion.is_float_image = options.is_float_image;
   detail::ByteSource source(
       data_path, offset,
       is_compressed ? detail::ByteSource::Compression::zlib_or_gzip : detail::ByteSource::Compression::none);

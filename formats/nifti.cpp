@@ -331,6 +331,7 @@ core::Volume read_nifti_volume(const std::string& path, const VolumeReadOptions&
   const std::uint64_t frame_skip = static_cast<std::uint64_t>(frame) * voxels * width;
   detail::Conversion conversion;
   conversion.kind = options.kind;
+  conversion.is_float_image = options.is_float_image;
   if (std::isfinite(h.scl_slope) && h.scl_slope != 0 && std::isfinite(h.scl_inter)) {
     conversion.slope = h.scl_slope;
     conversion.intercept = h.scl_inter;

@@ -424,6 +424,7 @@ core::Volume read_nrrd_volume(const std::string& path, const VolumeReadOptions& 
 
   detail::Conversion conversion;
   conversion.kind = options.kind;
+  conversion.is_float_image = options.is_float_image;
   conversion.is_label_hint = is_segmentation;
   metadata["source_format"] = is_segmentation ? "NRRD (3D Slicer segmentation)" : "NRRD";
   if (const Field* space = find({"space"})) metadata["source_space"] = detail::lowercase(space->value);

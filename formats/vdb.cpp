@@ -10,6 +10,7 @@
 #include <iostream>
 #include <iterator>
 #include <sstream>
+#include <type_traits>
 
 #include "formats/vdb_check_detail.h"
 #include "libcore/errors.h"
@@ -192,8 +193,8 @@ const MetaT* meta_of(const openvdb::GridBase& grid, const std::string& key) {
 }
 
 core::Volume volume_from(openvdb::GridBase::Ptr grid, const std::string& name) {
-  if (!grid->isType<openvdb::FloatGrid>() && !grid->isType<openvdb::Int32Grid>())
-    throw core::InputError("unexpected grid type " + grid->type() + " (medmesh volumes are float or int32)", {name});
+  if (!core::value_type_of(*grid))
+    throw core::InputError("unexpected grid type " + grid->type() + " (" + detail::medmesh_grid_types + ")", {name});
 
   const openvdb::math::Transform& transform = grid->constTransform();
   core::GridGeometry geometry = geometry_of(transform, name);
@@ -241,13 +242,14 @@ core::Volume volume_from(openvdb::GridBase::Ptr grid, const std::string& name) {
     }
   }
 
-  if (auto image = openvdb::GridBase::grid<openvdb::FloatGrid>(grid)) {
-    if (image->background() != 0.0f) core::log::warn("grid background is not 0 (" + name + ")");
-  } else if (auto labels = openvdb::GridBase::grid<openvdb::Int32Grid>(grid)) {
-    if (labels->background() != 0) core::log::warn("grid background is not 0 (" + name + ")");
-  }
   try {
-    return core::VdbAccess::make(grid, geometry, std::move(metadata));
+    core::Volume volume = core::VdbAccess::make(grid, geometry, std::move(metadata));
+    const bool has_zero_background = core::with_grid(volume, [](const auto& typed) {
+      using V = typename std::decay_t<decltype(typed)>::ValueType;
+      return typed.background() == V(0);
+    });
+    if (!has_zero_background) core::log::warn("grid background is not 0 (" + name + ")");
+    return volume;
   } catch (const core::InputError& error) {
     throw core::InputError(error.what(), {name});
   }
@@ -282,8 +284,9 @@ core::Volume read_vdb(std::istream& in, const std::string& name) {
   // io::Stream reads the header itself: hand it the magic again, then the rest of the stream.
   std::string bytes(reinterpret_cast<const char*>(head), sizeof head);
   bytes.append(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  if (has_content_uuid(bytes)) check_content_uuid(bytes, name);
-  detail::check_vdb_stream(bytes, name,
+  const bool is_medmesh_file = has_content_uuid(bytes);
+  if (is_medmesh_file) check_content_uuid(bytes, name);
+  detail::check_vdb_stream(bytes, name, /*is_decompressed=*/!is_medmesh_file,
                            [](const std::string& type) { return openvdb::Metadata::isRegisteredType(type); });
   std::istringstream whole(std::move(bytes), std::ios::binary);
   // OpenVDB does not check the stream after each read: on a truncated file it goes on with garbage
@@ -322,6 +325,7 @@ void write_vdb(const core::Volume& volume, std::ostream& out, const VdbWriteOpti
   for (const auto& [key, value] : volume.metadata())
     if (!is_reserved_key(key) && key != "provenance") meta.insertMeta(key, openvdb::StringMetadata(value));
   meta.insertMeta("name", openvdb::StringMetadata(volume.kind() == core::VolumeKind::image ? "image" : "labels"));
+  meta.insertMeta("value_type", openvdb::StringMetadata(core::name_of(volume.value_type())));
   meta.insertMeta("creator", openvdb::StringMetadata("medmesh " + std::string(core::version)));
   meta.insertMeta("medmesh_version", openvdb::StringMetadata(core::version));
   if (!options.provenance.empty()) meta.insertMeta("provenance", openvdb::StringMetadata(options.provenance));

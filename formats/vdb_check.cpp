@@ -1,11 +1,18 @@
+#include "formats/vdb_check_detail.h"
+
+#include <openvdb/io/Compression.h>
+
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <cstring>
+#include <istream>
 #include <limits>
 #include <set>
+#include <streambuf>
 #include <string>
+#include <vector>
 
-#include "formats/vdb_check_detail.h"
 #include "libcore/errors.h"
 
 namespace formats::detail {
@@ -134,12 +141,42 @@ void check_metadata(Cursor& c, const std::string& where,
 }
 
 struct Tree {
-  std::size_t value_size = 4;        // float or int32: background, tiles, inactive values
+  std::size_t value_size = 4;        // background, tiles, inactive values: the grid's value size
   std::size_t chunk_value_size = 4;  // 2 for float grids saved as half floats
   bool is_half = false;
   std::uint32_t compression = 0;
   std::size_t leaves = 0;
+  bool is_decompressed = false;  // compressed chunks are decompressed as OpenVDB will
+  std::vector<char> scratch;     // where they are decompressed to
 };
+
+// A read-only stream over bytes in memory, for OpenVDB's chunk readers.
+class MemoryStream : public std::streambuf {
+ public:
+  MemoryStream(const char* begin, std::size_t size) {
+    char* b = const_cast<char*>(begin);  // only read: std::streambuf's get area is non-const
+    setg(b, b, b + size);
+  }
+};
+
+// io::unzipFromStream and io::bloscFromStream throw when a chunk does not decompress to the node's
+// size. Thrown inside a root child's topology, that leaks the child OpenVDB allocated (RootNode::
+// readTopology owns it only afterwards): the same call on the chunk here refuses the file first.
+void check_decompresses(Cursor& c, Tree& t, std::size_t chunk_at, std::uint64_t stated, std::uint64_t expected) {
+  MemoryStream buffer(reinterpret_cast<const char*>(c.bytes().data()) + chunk_at, 8 + static_cast<std::size_t>(stated));
+  std::istream in(&buffer);
+  in.exceptions(std::ios::failbit | std::ios::badbit);
+  t.scratch.resize(std::max<std::size_t>(1, static_cast<std::size_t>(expected)));
+  try {
+    if (t.compression & compress_blosc) {
+      openvdb::io::bloscFromStream(in, t.scratch.data(), static_cast<std::size_t>(expected));
+    } else {
+      openvdb::io::unzipFromStream(in, t.scratch.data(), static_cast<std::size_t>(expected));
+    }
+  } catch (const std::exception&) {
+    c.fail("a compressed chunk does not decompress to the node's " + std::to_string(expected) + " bytes", chunk_at);
+  }
+}
 
 // A blosc chunk's 16-byte header: version, codec version, flags, type size, then the uncompressed
 // size, the block size and the compressed size (little-endian). Blosc decompresses by what the
@@ -158,7 +195,7 @@ void check_blosc_header(Cursor& c, std::uint64_t stated, std::uint64_t expected,
 }
 
 // io::readData: raw values, or a 64-bit size and a zip or blosc chunk (a size <= 0: raw, of -size).
-void check_data(Cursor& c, const Tree& t, std::uint64_t expected) {
+void check_data(Cursor& c, Tree& t, std::uint64_t expected) {
   if (!(t.compression & (compress_zip | compress_blosc))) return c.skip(expected, "a node's values");
   const std::size_t chunk_at = c.at();
   const auto stated = c.read<std::int64_t>("a chunk size");
@@ -173,11 +210,12 @@ void check_data(Cursor& c, const Tree& t, std::uint64_t expected) {
   }
   c.need(static_cast<std::uint64_t>(stated), "a compressed chunk");
   if (t.compression & compress_blosc) check_blosc_header(c, static_cast<std::uint64_t>(stated), expected, chunk_at);
+  if (t.is_decompressed) check_decompresses(c, t, chunk_at, static_cast<std::uint64_t>(stated), expected);
   c.skip(static_cast<std::uint64_t>(stated), "a compressed chunk");
 }
 
 // io::readCompressedValues for a node of `values` values whose value mask is `mask`.
-void check_values(Cursor& c, const Tree& t, std::size_t values, const unsigned char* mask) {
+void check_values(Cursor& c, Tree& t, std::size_t values, const unsigned char* mask) {
   const std::size_t mask_bytes = values / 8;
   const auto flag = c.read<std::int8_t>("a node's compression flag");
   if (flag == no_mask_and_one_inactive_value || flag == mask_and_one_inactive_value ||
@@ -253,7 +291,7 @@ void check_root(Cursor& c, Tree& t) {
 }
 
 // LeafNode::readBuffers, for every leaf in the order of the topology: value mask, then values.
-void check_leaf_buffers(Cursor& c, const Tree& t) {
+void check_leaf_buffers(Cursor& c, Tree& t) {
   for (std::size_t i = 0; i < t.leaves; ++i) {
     c.need(leaf_values / 8, "a leaf's value mask");
     const unsigned char* mask = c.here();
@@ -283,7 +321,7 @@ bool ends_with(const std::string& s, const std::string& end) {
   return s.size() >= end.size() && s.compare(s.size() - end.size(), end.size(), end) == 0;
 }
 
-void check_grid(Cursor& c, std::uint32_t version, bool has_offsets, std::set<std::string>& names,
+void check_grid(Cursor& c, std::uint32_t version, bool has_offsets, bool is_decompressed, std::set<std::string>& names,
                 const std::function<bool(const std::string&)>& is_registered_metadata) {
   // io::GridDescriptor::read: names, type, offsets.
   const std::string unique_name = c.text("a grid name");
@@ -298,14 +336,22 @@ void check_grid(Cursor& c, std::uint32_t version, bool has_offsets, std::set<std
     c.fail("grid offsets outside the file", offsets_at);
 
   Tree t;
+  t.is_decompressed = is_decompressed;
   const std::string half_suffix = "_HalfFloat";
   const bool saved_as_half = ends_with(type, half_suffix);
   if (saved_as_half) type.resize(type.size() - half_suffix.size());
+  static const std::pair<const char*, std::size_t> value_sizes[] = {{"Tree_float_5_4_3", 4},
+                                                                    {"Tree_int32_5_4_3", 4},
+                                                                    {"Tree_int16_5_4_3", 2},
+                                                                    {"Tree_uint16_5_4_3", 2},
+                                                                    {"Tree_uint8_5_4_3", 1}};
+  t.value_size = 0;
+  for (const auto& [tree_type, size] : value_sizes)
+    if (type == tree_type) t.value_size = size;
+  if (t.value_size == 0) c.refuse("unexpected grid type " + type + " (" + medmesh_grid_types + ")");
   const bool is_float = type == "Tree_float_5_4_3";
-  if (!is_float && type != "Tree_int32_5_4_3")
-    c.refuse("unexpected grid type " + type + " (medmesh volumes are float or int32)");
   t.is_half = is_float && saved_as_half;  // integers are read whole (io::HalfReader)
-  t.chunk_value_size = t.is_half ? 2 : 4;
+  t.chunk_value_size = t.is_half ? 2 : t.value_size;
 
   t.compression = c.read<std::uint32_t>("the grid's compression flags");
   check_metadata(c, "grid metadata", is_registered_metadata);
@@ -323,7 +369,7 @@ void check_grid(Cursor& c, std::uint32_t version, bool has_offsets, std::set<std
 
 }  // namespace
 
-void check_vdb_stream(std::string& bytes, const std::string& name,
+void check_vdb_stream(std::string& bytes, const std::string& name, bool is_decompressed,
                       const std::function<bool(const std::string&)>& is_registered_metadata) {
   Cursor c(bytes, name);
   // io::Archive::readHeader: magic, file version, library version, grid-offsets flag, UUID.
@@ -344,7 +390,8 @@ void check_vdb_stream(std::string& bytes, const std::string& name,
   if (grids < 0 || static_cast<std::uint64_t>(grids) > c.left() / 48)
     c.fail("a grid count of " + std::to_string(grids) + " is more than the file holds", count_at);
   std::set<std::string> names;
-  for (std::int32_t i = 0; i < grids; ++i) check_grid(c, version, has_offsets, names, is_registered_metadata);
+  for (std::int32_t i = 0; i < grids; ++i)
+    check_grid(c, version, has_offsets, is_decompressed, names, is_registered_metadata);
 }
 
 }  // namespace formats::detail

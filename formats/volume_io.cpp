@@ -31,10 +31,10 @@ struct Extension {
   VolumeFormat format;
 };
 constexpr Extension extensions[] = {
-    {".vdb", VolumeFormat::vdb},         {".nii", VolumeFormat::nifti},      {".nii.gz", VolumeFormat::nifti},
-    {".hdr", VolumeFormat::nifti},       {".hdr.gz", VolumeFormat::nifti},   {".img", VolumeFormat::nifti},
-    {".img.gz", VolumeFormat::nifti},    {".mhd", VolumeFormat::metaimage},  {".mha", VolumeFormat::metaimage},
-    {".nrrd", VolumeFormat::nrrd},       {".nhdr", VolumeFormat::nrrd},
+    {".vdb", VolumeFormat::vdb},      {".nii", VolumeFormat::nifti},     {".nii.gz", VolumeFormat::nifti},
+    {".hdr", VolumeFormat::nifti},    {".hdr.gz", VolumeFormat::nifti},  {".img", VolumeFormat::nifti},
+    {".img.gz", VolumeFormat::nifti}, {".mhd", VolumeFormat::metaimage}, {".mha", VolumeFormat::metaimage},
+    {".nrrd", VolumeFormat::nrrd},    {".nhdr", VolumeFormat::nrrd},
 };
 
 bool by_extension(const std::string& path, VolumeFormat& format) {
@@ -63,11 +63,16 @@ core::Volume apply_kind(core::Volume volume, KindRequest kind, const std::string
 
 const char* name_of(VolumeFormat format) {
   switch (format) {
-    case VolumeFormat::vdb: return "VDB";
-    case VolumeFormat::nifti: return "NIfTI";
-    case VolumeFormat::metaimage: return "MetaImage";
-    case VolumeFormat::nrrd: return "NRRD";
-    case VolumeFormat::dicom: return "DICOM";
+    case VolumeFormat::vdb:
+      return "VDB";
+    case VolumeFormat::nifti:
+      return "NIfTI";
+    case VolumeFormat::metaimage:
+      return "MetaImage";
+    case VolumeFormat::nrrd:
+      return "NRRD";
+    case VolumeFormat::dicom:
+      return "DICOM";
   }
   return "?";
 }
@@ -81,11 +86,13 @@ VolumeFormat volume_format_of(const std::vector<std::string>& inputs) {
   if (inputs.size() == 1 && by_extension(inputs.front(), format)) return format;
   for (const auto& input : inputs) {
     if (by_extension(input, format))
-      throw core::InputError(std::string(name_of(format)) + " files are read one at a time, not with other inputs", {input});
-    if (!is_dicom_input(input))
-      throw core::InputError("unsupported input: not DICOM and no known extension (.vdb, .nii, .nii.gz, .hdr, .img, "
-                             ".mhd, .mha, .nrrd, .nhdr)",
+      throw core::InputError(std::string(name_of(format)) + " files are read one at a time, not with other inputs",
                              {input});
+    if (!is_dicom_input(input))
+      throw core::InputError(
+          "unsupported input: not DICOM and no known extension (.vdb, .nii, .nii.gz, .hdr, .img, "
+          ".mhd, .mha, .nrrd, .nhdr)",
+          {input});
   }
   return VolumeFormat::dicom;
 }
@@ -115,6 +122,7 @@ VolumeInput read_volume_input(const std::vector<std::string>& inputs, const Volu
                                    std::to_string(options.read.max_voxels) + " (--max-voxels)",
                                {path});
       result.volume = apply_kind(std::move(volume), options.read.kind, path);
+      if (options.read.is_float_image) result.volume = core::as_float32(std::move(result.volume));
       break;
     }
     case VolumeFormat::nifti:
@@ -133,6 +141,7 @@ VolumeInput read_volume_input(const std::vector<std::string>& inputs, const Volu
       dicom.is_strict = options.is_strict;
       dicom.keep_phi = options.keep_phi;
       dicom.max_voxels = options.read.max_voxels;
+      dicom.is_float_image = options.read.is_float_image;
       result.volume =
           apply_kind(read_dicom_volume(scan, pick_series(scan, options.series), dicom), options.read.kind, path);
       result.skipped_files = scan.skipped_files;

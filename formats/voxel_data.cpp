@@ -41,10 +41,20 @@ void reserve_huge(std::vector<T>& values, std::size_t n) {
 
 std::size_t size_of(SampleType type) {
   switch (type) {
-    case SampleType::u8: case SampleType::i8: return 1;
-    case SampleType::u16: case SampleType::i16: return 2;
-    case SampleType::u32: case SampleType::i32: case SampleType::f32: return 4;
-    case SampleType::u64: case SampleType::i64: case SampleType::f64: return 8;
+    case SampleType::u8:
+    case SampleType::i8:
+      return 1;
+    case SampleType::u16:
+    case SampleType::i16:
+      return 2;
+    case SampleType::u32:
+    case SampleType::i32:
+    case SampleType::f32:
+      return 4;
+    case SampleType::u64:
+    case SampleType::i64:
+    case SampleType::f64:
+      return 8;
   }
   return 1;
 }
@@ -53,16 +63,26 @@ bool is_integer(SampleType type) { return type != SampleType::f32 && type != Sam
 
 const char* name_of(SampleType type) {
   switch (type) {
-    case SampleType::u8: return "uint8";
-    case SampleType::i8: return "int8";
-    case SampleType::u16: return "uint16";
-    case SampleType::i16: return "int16";
-    case SampleType::u32: return "uint32";
-    case SampleType::i32: return "int32";
-    case SampleType::u64: return "uint64";
-    case SampleType::i64: return "int64";
-    case SampleType::f32: return "float32";
-    case SampleType::f64: return "float64";
+    case SampleType::u8:
+      return "uint8";
+    case SampleType::i8:
+      return "int8";
+    case SampleType::u16:
+      return "uint16";
+    case SampleType::i16:
+      return "int16";
+    case SampleType::u32:
+      return "uint32";
+    case SampleType::i32:
+      return "int32";
+    case SampleType::u64:
+      return "uint64";
+    case SampleType::i64:
+      return "int64";
+    case SampleType::f32:
+      return "float32";
+    case SampleType::f64:
+      return "float64";
   }
   return "?";
 }
@@ -176,9 +196,9 @@ void ByteSource::read(void* into, std::size_t n, const std::string& what) {
   if (done < n) {
     const std::string prefix = is_compressed() ? "compressed " : "";
     const std::uint64_t where = is_compressed() ? offset_ + consumed_ : offset_ + position_;
-    throw core::ParseError(prefix + what + " ends early: got " + std::to_string(done) + " of " +
-                               std::to_string(n) + " bytes",
-                           core::Location::at_byte(path_, static_cast<std::int64_t>(where)));
+    throw core::ParseError(
+        prefix + what + " ends early: got " + std::to_string(done) + " of " + std::to_string(n) + " bytes",
+        core::Location::at_byte(path_, static_cast<std::int64_t>(where)));
   }
 }
 
@@ -230,19 +250,7 @@ bool store_number(double value, unsigned char* at) {
 }
 
 bool store_as(SampleType type, double value, unsigned char* at) {
-  switch (type) {
-    case SampleType::u8: return store_number<std::uint8_t>(value, at);
-    case SampleType::i8: return store_number<std::int8_t>(value, at);
-    case SampleType::u16: return store_number<std::uint16_t>(value, at);
-    case SampleType::i16: return store_number<std::int16_t>(value, at);
-    case SampleType::u32: return store_number<std::uint32_t>(value, at);
-    case SampleType::i32: return store_number<std::int32_t>(value, at);
-    case SampleType::u64: return store_number<std::uint64_t>(value, at);
-    case SampleType::i64: return store_number<std::int64_t>(value, at);
-    case SampleType::f32: return store_number<float>(value, at);
-    case SampleType::f64: return store_number<double>(value, at);
-  }
-  return false;
+  return with_sample_type(type, [&](auto tag) { return store_number<typename decltype(tag)::type>(value, at); });
 }
 
 }  // namespace
@@ -336,9 +344,9 @@ Samples read_ascii(ByteSource& source, SampleType type, std::size_t count) {
   }
   flush();
   if (n < count)
-    throw core::ParseError("text voxel data ends early: got " + std::to_string(n) + " of " + std::to_string(count) +
-                               " values",
-                           core::Location::at_byte(source.path(), static_cast<std::int64_t>(at)));
+    throw core::ParseError(
+        "text voxel data ends early: got " + std::to_string(n) + " of " + std::to_string(count) + " values",
+        core::Location::at_byte(source.path(), static_cast<std::int64_t>(at)));
   return samples;
 }
 
@@ -457,7 +465,9 @@ core::Volume build_typed(SampleStream& stream, const Conversion& c, const core::
     target = Target::probable_labels;
   }
   LabelCensus<T> census;
-  core::VolumeBuilder builder(g, target == Target::image ? core::VolumeKind::image : core::VolumeKind::labels);
+  const core::ValueType image_type = image_value_type(type, c.slope, c.intercept, c.is_float_image);
+  core::VolumeBuilder builder(g, target == Target::image ? core::VolumeKind::image : core::VolumeKind::labels,
+                              target == Target::image ? image_type : core::ValueType::int32);
 
   const std::size_t plane = static_cast<std::size_t>(g.size[0]) * static_cast<std::size_t>(g.size[1]);
   const std::size_t slab_values = plane * static_cast<std::size_t>(core::VolumeBuilder::slab_depth);
@@ -481,7 +491,7 @@ core::Volume build_typed(SampleStream& stream, const Conversion& c, const core::
                              : is_empty      ? census.admits(&zero, 1)
                                              : census.admits(data, n);
       if (!is_labels) {
-        builder.make_image();
+        builder.make_image(image_type);
         target = Target::image;
       }
     }
@@ -523,30 +533,28 @@ core::Volume build_typed(SampleStream& stream, const Conversion& c, const core::
 
 core::Volume build_volume(SampleStream& stream, const Conversion& c, const core::GridGeometry& g,
                           std::map<std::string, std::string> metadata, const std::string& path) {
-  auto m = std::move(metadata);
-  switch (stream.type()) {
-    case SampleType::u8:
-      return build_typed<std::uint8_t>(stream, c, g, std::move(m), path);
-    case SampleType::i8:
-      return build_typed<std::int8_t>(stream, c, g, std::move(m), path);
-    case SampleType::u16:
-      return build_typed<std::uint16_t>(stream, c, g, std::move(m), path);
-    case SampleType::i16:
-      return build_typed<std::int16_t>(stream, c, g, std::move(m), path);
-    case SampleType::u32:
-      return build_typed<std::uint32_t>(stream, c, g, std::move(m), path);
-    case SampleType::i32:
-      return build_typed<std::int32_t>(stream, c, g, std::move(m), path);
-    case SampleType::u64:
-      return build_typed<std::uint64_t>(stream, c, g, std::move(m), path);
-    case SampleType::i64:
-      return build_typed<std::int64_t>(stream, c, g, std::move(m), path);
-    case SampleType::f32:
-      return build_typed<float>(stream, c, g, std::move(m), path);
-    case SampleType::f64:
-      return build_typed<double>(stream, c, g, std::move(m), path);
-  }
-  throw std::logic_error("build_volume: unknown sample type");
+  return with_sample_type(stream.type(), [&](auto tag) {
+    return build_typed<typename decltype(tag)::type>(stream, c, g, std::move(metadata), path);
+  });
+}
+
+core::ValueType image_value_type(double low, double high, double slope, double intercept, bool is_float_asked) {
+  const bool is_whole = slope == std::floor(slope) && intercept == std::floor(intercept) && low == std::floor(low) &&
+                        high == std::floor(high);
+  if (is_float_asked || !is_whole) return core::ValueType::float32;
+  const double a = slope * low + intercept, b = slope * high + intercept;
+  for (core::ValueType type : {core::ValueType::uint8, core::ValueType::int16, core::ValueType::uint16})
+    if (core::holds(type, std::min(a, b)) && core::holds(type, std::max(a, b))) return type;
+  return core::ValueType::int16;
+}
+
+core::ValueType image_value_type(SampleType type, double slope, double intercept, bool is_float_asked) {
+  if (!is_integer(type)) return core::ValueType::float32;
+  return with_sample_type(type, [&](auto tag) {
+    using T = typename decltype(tag)::type;
+    return image_value_type(static_cast<double>(std::numeric_limits<T>::lowest()),
+                            static_cast<double>(std::numeric_limits<T>::max()), slope, intercept, is_float_asked);
+  });
 }
 
 std::size_t checked_voxel_count(const std::vector<std::size_t>& sizes, std::size_t max_voxels,

@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "libcore/geometry/vec3.h"
 #include "formats/volume_options.h"
+#include "libcore/geometry/vec3.h"
 #include "libcore/volume/dense_volume.h"
 #include "libcore/volume/volume.h"
 
@@ -25,6 +25,49 @@ enum class SampleType { u8, i8, u16, i16, u32, i32, u64, i64, f32, f64 };
 std::size_t size_of(SampleType type);
 bool is_integer(SampleType type);
 const char* name_of(SampleType type);
+
+//! A C++ type as a value, for with_sample_type's callbacks.
+template <class T>
+struct SampleTag {
+  using type = T;
+};
+
+//! Calls f(SampleTag<T>{}) with the C++ type T of `type` (std::uint8_t ... double) and returns what f
+//! returns: the one place a sample type picks a template instance.
+template <class F>
+decltype(auto) with_sample_type(SampleType type, F&& f) {
+  switch (type) {
+    case SampleType::u8:
+      return f(SampleTag<std::uint8_t>{});
+    case SampleType::i8:
+      return f(SampleTag<std::int8_t>{});
+    case SampleType::u16:
+      return f(SampleTag<std::uint16_t>{});
+    case SampleType::i16:
+      return f(SampleTag<std::int16_t>{});
+    case SampleType::u32:
+      return f(SampleTag<std::uint32_t>{});
+    case SampleType::i32:
+      return f(SampleTag<std::int32_t>{});
+    case SampleType::u64:
+      return f(SampleTag<std::uint64_t>{});
+    case SampleType::i64:
+      return f(SampleTag<std::int64_t>{});
+    case SampleType::f32:
+      return f(SampleTag<float>{});
+    case SampleType::f64:
+      break;
+  }
+  return f(SampleTag<double>{});
+}
+
+//! The type an image is stored in when its values are slope * s + intercept for every sample s a
+//! `type` can hold: the narrowest of uint8, int16 and uint16 that holds them all; int16 when the
+//! values are whole but the declared range is wider (the volume widens if a value needs it); float32
+//! for float samples, a rescaling that is not whole, or when `is_float_asked`.
+core::ValueType image_value_type(SampleType type, double slope, double intercept, bool is_float_asked);
+//! The same from the range of stored values a header declares, [low, high] before rescaling.
+core::ValueType image_value_type(double low, double high, double slope, double intercept, bool is_float_asked);
 
 //! Labels need integers; with `automatic`, an integer volume is labels when its values are all
 //! in [0, 2^31) and it has at most this many distinct values (segmentations have tens; 8- and 16-bit
@@ -91,6 +134,7 @@ struct Conversion {
   KindRequest kind = KindRequest::automatic;
   double slope = 1, intercept = 0;  //!< value = slope * sample + intercept
   bool is_label_hint = false;       //!< the format says labels (NIfTI intent, .seg.nrrd)
+  bool is_float_image = false;      //!< an image is stored as float32 whatever its samples
 };
 
 //! Samples delivered in file order (i fastest, then j, then k), a few slices at a time.
@@ -136,7 +180,8 @@ class MemorySamples : public SampleStream {
 //! The volume of `geometry` whose voxels are `stream`'s samples converted by `conversion`, built slab
 //! by slab (core::VolumeBuilder): memory is the sparse volume plus one slab of samples and values.
 //! With KindRequest::automatic the slabs go in as labels while the values seen so far allow it, and
-//! the volume becomes an image at the first slab that does not.
+//! the volume becomes an image at the first slab that does not. An image is stored in
+//! image_value_type() of the samples and conversion.
 //! \throw core::InputError naming `path` and the voxel when labels are asked for and a value is not
 //! an int32; core::ParseError when the samples end early
 core::Volume build_volume(SampleStream& stream, const Conversion& conversion, const core::GridGeometry& geometry,
@@ -144,8 +189,7 @@ core::Volume build_volume(SampleStream& stream, const Conversion& conversion, co
 
 //! The product of `sizes`. \throw core::InputError naming `path` when it is 0, overflows, or
 //! exceeds `max_voxels`
-std::size_t checked_voxel_count(const std::vector<std::size_t>& sizes, std::size_t max_voxels,
-                                const std::string& path);
+std::size_t checked_voxel_count(const std::vector<std::size_t>& sizes, std::size_t max_voxels, const std::string& path);
 
 //! Geometry from the world step of one index along each axis (mm) and the world position of voxel
 //! (0, 0, 0). \throw core::InputError naming `path` when an axis is zero, not finite, or the axes are

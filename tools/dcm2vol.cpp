@@ -15,13 +15,17 @@ namespace {
 
 core::cli::Spec spec() {
   return core::cli::Spec("dcm2vol", "read a scan or a segmentation into a .vdb volume")
-      .inputs("inputs",
-              "DICOM folder(s), files or DICOMDIR; or one .nii/.nii.gz/.hdr/.img, .mhd/.mha, .nrrd/.nhdr/.seg.nrrd, .vdb")
+      .inputs(
+          "inputs",
+          "DICOM folder(s), files or DICOMDIR; or one .nii/.nii.gz/.hdr/.img, .mhd/.mha, .nrrd/.nhdr/.seg.nrrd, .vdb")
       .optional_output("volume to write (.vdb, '-' = stdout); required unless --list")
       .flag("list", "list the DICOM series found (index, UID, modality, description, slices, size, spacing) and exit")
       .optional("series", "DICOM series to read: its index in --list or its SeriesInstanceUID")
-      .flag("labels", "store integer labels (Int32Grid) whatever the data looks like")
-      .flag("image", "store an image (FloatGrid) whatever the data looks like")
+      .flag("labels", "store integer labels (int32) whatever the data looks like")
+      .flag("image", "store an image whatever the data looks like")
+      .flag("float",
+            "store an image as float32 (FloatGrid, which every OpenVDB program reads); by default 8- and 16-bit "
+            "integer scans keep an integer grid of their own width (uint8, int16, uint16)")
       .optional("crop", "keep voxels i0:i1,j0:j1,k0:k1 (inclusive indices, as VTK's VOI; an empty end = first/last)")
       .optional("frame", "4-D NIfTI/MetaImage/NRRD: the frame to read (0-based)")
       .flag("strict", "DICOM: uneven spacing, missing or duplicated slices are errors, not warnings")
@@ -71,6 +75,7 @@ void run(const core::cli::Args& args, core::cli::Report& report) {
   options.read.kind = args.flag("labels")  ? formats::KindRequest::labels
                       : args.flag("image") ? formats::KindRequest::image
                                            : formats::KindRequest::automatic;
+  options.read.is_float_image = args.flag("float");
   options.read.max_voxels = parse_max_voxels(args.get<std::string>("max-voxels"));
   if (args.given("frame")) options.read.frame = parse_frame(args.get<std::string>("frame"));
   if (args.given("series")) options.series = args.get<std::string>("series");
@@ -101,10 +106,12 @@ void run(const core::cli::Args& args, core::cli::Report& report) {
   formats::write_vdb(volume, args.output(), write);
 
   const core::GridGeometry& g = volume.geometry();
-  report.add("input", args.inputs().size() == 1 ? args.inputs().front() : std::to_string(args.inputs().size()) + " inputs");
+  report.add("input",
+             args.inputs().size() == 1 ? args.inputs().front() : std::to_string(args.inputs().size()) + " inputs");
   report.add("input_format", formats::name_of(input.format));
   report.add("output", args.output());
   report.add("kind", volume.kind() == core::VolumeKind::labels ? "labels" : "image");
+  report.add("value_type", core::name_of(volume.value_type()));
   report.add("dimensions", nlohmann::json{g.size[0], g.size[1], g.size[2]});
   report.add("spacing", triple(g.spacing));
   report.add("origin", triple(g.origin));

@@ -60,9 +60,11 @@ void run(const core::cli::Args& args, core::cli::Report& report) {
   const core::GridGeometry& g = volume.geometry();
   const core::ValueRange range = volume.value_range();
   const bool is_labels = volume.kind() == core::VolumeKind::labels;
-  report.add("input", args.inputs().size() == 1 ? args.inputs().front() : std::to_string(args.inputs().size()) + " inputs");
+  report.add("input",
+             args.inputs().size() == 1 ? args.inputs().front() : std::to_string(args.inputs().size()) + " inputs");
   report.add("format", formats::name_of(format));
   report.add("kind", is_labels ? "labels" : "image");
+  report.add("value_type", core::name_of(volume.value_type()));
   report.add("dimensions", nlohmann::json{g.size[0], g.size[1], g.size[2]});
   report.add("spacing", g.spacing);
   report.add("origin", g.origin);
@@ -88,20 +90,22 @@ void run(const core::cli::Args& args, core::cli::Report& report) {
 
   std::string text;
   text += "input: " + report.json()["input"].get<std::string>() + " (" + formats::name_of(format) + ")\n";
-  text += std::string("kind: ") + (is_labels ? "labels" : "image") + "\n";
+  text += std::string("kind: ") + (is_labels ? "labels" : "image") + " (" + core::name_of(volume.value_type()) + ")\n";
   text += "dimensions: " + std::to_string(g.size[0]) + " x " + std::to_string(g.size[1]) + " x " +
           std::to_string(g.size[2]) + " (" + std::to_string(g.voxel_count()) + " voxels)\n";
   text += "spacing (mm): " + vector_text(g.spacing) + "\n";
   text += "origin (mm): " + vector_text(g.origin) + "\n";
   text += "direction (columns = axes i, j, k):\n";
   for (std::size_t r = 0; r < 3; ++r)
-    text += "  " + number(g.direction[r * 3]) + " " + number(g.direction[r * 3 + 1]) + " " + number(g.direction[r * 3 + 2]) + "\n";
+    text += "  " + number(g.direction[r * 3]) + " " + number(g.direction[r * 3 + 1]) + " " +
+            number(g.direction[r * 3 + 2]) + "\n";
   text += "value range: " + number(range.min) + " .. " + number(range.max) + "\n";
   char memory[160];
-  std::snprintf(memory, sizeof memory, "stored voxels: %zu (%.2f%%), memory %.2f MB, dense %.2f MB\n",
-                volume.stored_voxels(),
-                g.voxel_count() ? 100.0 * static_cast<double>(volume.stored_voxels()) / static_cast<double>(g.voxel_count()) : 0.0,
-                static_cast<double>(volume.memory_bytes()) / 1e6, static_cast<double>(volume.dense_bytes()) / 1e6);
+  std::snprintf(
+      memory, sizeof memory, "stored voxels: %zu (%.2f%%), memory %.2f MB, dense %.2f MB\n", volume.stored_voxels(),
+      g.voxel_count() ? 100.0 * static_cast<double>(volume.stored_voxels()) / static_cast<double>(g.voxel_count())
+                      : 0.0,
+      static_cast<double>(volume.memory_bytes()) / 1e6, static_cast<double>(volume.dense_bytes()) / 1e6);
   text += memory;
   if (is_labels) text += "voxels per label:\n" + label_lines;
   for (const auto& [key, value] : volume.metadata()) text += "metadata " + key + ": " + value + "\n";

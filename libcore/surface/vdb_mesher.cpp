@@ -24,7 +24,7 @@ openvdb::FloatGrid::Ptr float_field(const openvdb::Int32Grid& source, ValueOf va
   field->setTransform(source.transform().copy());
   field->tree().topologyUnion(source.tree());
   openvdb::tree::LeafManager<openvdb::FloatTree> leaves(field->tree());
-  leaves.foreach([&](openvdb::FloatTree::LeafNodeType& leaf, std::size_t) {
+  leaves.foreach ([&](openvdb::FloatTree::LeafNodeType& leaf, std::size_t) {
     const auto* from = source.tree().probeConstLeaf(leaf.origin());
     for (openvdb::Index n = 0; n < openvdb::FloatTree::LeafNodeType::SIZE; ++n)
       leaf.setValueOnly(n, from ? value_of(from->getValue(n)) : 0.0f);
@@ -38,11 +38,14 @@ openvdb::FloatGrid::Ptr float_field(const openvdb::Int32Grid& source, ValueOf va
 
 double determinant(const GridGeometry& g) {
   const auto& d = g.direction;
-  return (d[0] * (d[4] * d[8] - d[5] * d[7]) - d[1] * (d[3] * d[8] - d[5] * d[6]) + d[2] * (d[3] * d[7] - d[4] * d[6])) *
+  return (d[0] * (d[4] * d[8] - d[5] * d[7]) - d[1] * (d[3] * d[8] - d[5] * d[6]) +
+          d[2] * (d[3] * d[7] - d[4] * d[6])) *
          g.spacing[0] * g.spacing[1] * g.spacing[2];
 }
 
-double squared_distance(const openvdb::Vec3s& a, const openvdb::Vec3s& b) { return static_cast<double>((a - b).lengthSqr()); }
+double squared_distance(const openvdb::Vec3s& a, const openvdb::Vec3s& b) {
+  return static_cast<double>((a - b).lengthSqr());
+}
 
 }  // namespace
 
@@ -51,9 +54,11 @@ SurfaceMesh vdb_isosurface(const Volume& volume, const IsoSurfaceParams& params,
   checked.pad = true;
   check_iso_params(volume, checked);
   if (!params.label && params.iso <= 0)
-    throw UsageError("--method vdb needs the background 0 outside the surface (iso > 0), got iso " + std::to_string(params.iso));
+    throw UsageError("--method vdb needs the background 0 outside the surface (iso > 0), got iso " +
+                     std::to_string(params.iso));
   ensure_openvdb();
-  tbb::global_control threads(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(std::max(1, params.threads)));
+  tbb::global_control threads(tbb::global_control::max_allowed_parallelism,
+                              static_cast<std::size_t>(std::max(1, params.threads)));
 
   // The field whose `iso` level is the surface; values above it are inside (OpenVDB's fog convention).
   openvdb::FloatGrid::Ptr field;
@@ -67,13 +72,14 @@ SurfaceMesh vdb_isosurface(const Volume& volume, const IsoSurfaceParams& params,
       field = float_field(*labels, [](std::int32_t v) { return static_cast<float>(v); });
     }
   } else {
-    const auto image = openvdb::gridConstPtrCast<openvdb::FloatGrid>(grid);
+    const auto image = VdbAccess::float_image(volume);  // an integer image: a float copy
     if (params.label) {
       const float label = static_cast<float>(*params.label);
       field = image->deepCopy();
-      openvdb::tree::LeafManager<openvdb::FloatTree>(field->tree()).foreach([label](openvdb::FloatTree::LeafNodeType& leaf, std::size_t) {
-        for (auto v = leaf.beginValueAll(); v; ++v) v.setValue(*v == label ? 1.0f : 0.0f);
-      });
+      openvdb::tree::LeafManager<openvdb::FloatTree>(field->tree())
+          .foreach ([label](openvdb::FloatTree::LeafNodeType& leaf, std::size_t) {
+            for (auto v = leaf.beginValueAll(); v; ++v) v.setValue(*v == label ? 1.0f : 0.0f);
+          });
       auto tile = field->tree().beginValueAll();
       tile.setMaxDepth(openvdb::FloatTree::ValueAllIter::LEAF_DEPTH - 1);
       for (; tile; ++tile) tile.setValue(*tile == label ? 1.0f : 0.0f);

@@ -30,8 +30,9 @@ std::vector<T> cut(const std::vector<T>& values, const GridGeometry& from, const
   std::size_t at = 0;
   for (int k = 0; k < size[2]; ++k)
     for (int j = 0; j < size[1]; ++j, at += row) {
-      const std::size_t source = static_cast<std::size_t>(first[0]) +
-                                 nx * (static_cast<std::size_t>(first[1] + j) + ny * static_cast<std::size_t>(first[2] + k));
+      const std::size_t source =
+          static_cast<std::size_t>(first[0]) +
+          nx * (static_cast<std::size_t>(first[1] + j) + ny * static_cast<std::size_t>(first[2] + k));
       std::memcpy(&out[at], &values[source], row * sizeof(T));
     }
   return out;
@@ -68,7 +69,8 @@ GridGeometry cropped_geometry(const GridGeometry& g, const CropBox& box, std::ar
     const int last = box.last[a] < 0 ? g.size[a] - 1 : box.last[a];
     if (first[a] > last || last >= g.size[a])
       throw UsageError(std::string("--crop range ") + names[a] + " " + std::to_string(first[a]) + ":" +
-                       std::to_string(last) + " is empty or outside the volume (0:" + std::to_string(g.size[a] - 1) + ")");
+                       std::to_string(last) + " is empty or outside the volume (0:" + std::to_string(g.size[a] - 1) +
+                       ")");
     size[a] = last - first[a] + 1;
   }
   GridGeometry out = g;
@@ -107,7 +109,8 @@ Volume crop(const Volume& volume, const CropBox& box) {
   IndexBox from;
   from.first = first;
   for (std::size_t a = 0; a < 3; ++a) from.last[a] = first[a] + geometry.size[a] - 1;
-  VolumeBuilder builder(geometry, volume.kind());
+  // Float slabs of an integer image fit its own type: the crop keeps it.
+  VolumeBuilder builder(geometry, volume.kind(), volume.value_type());
   if (volume.kind() == VolumeKind::image) {
     crop_slabs<float>(volume, from, builder);
   } else {

@@ -7,15 +7,18 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <type_traits>
 
 #include "libcore/volume/vdb_access.h"
+#include "libcore/volume/volume_builder.h"
 
 namespace core {
 
 namespace {
 
 openvdb::CoordBBox bbox_of(const IndexBox& box) {
-  return {openvdb::Coord(box.first[0], box.first[1], box.first[2]), openvdb::Coord(box.last[0], box.last[1], box.last[2])};
+  return {openvdb::Coord(box.first[0], box.first[1], box.first[2]),
+          openvdb::Coord(box.last[0], box.last[1], box.last[2])};
 }
 
 // Fills `block` (whose values hold box.voxel_count() values) with the grid's values over block.box.
@@ -62,14 +65,16 @@ DenseBlock<T> sub_block(const DenseBlock<T>& block, const IndexBox& inner) {
     for (int j = inner.first[1]; j <= inner.last[1]; ++j) {
       const std::size_t from = block.at(inner.first[0], j, k);
       std::copy(block.values.begin() + static_cast<std::ptrdiff_t>(from),
-                block.values.begin() + static_cast<std::ptrdiff_t>(from) + inner.size(0), out.values.begin() + static_cast<std::ptrdiff_t>(n));
+                block.values.begin() + static_cast<std::ptrdiff_t>(from) + inner.size(0),
+                out.values.begin() + static_cast<std::ptrdiff_t>(n));
       n += static_cast<std::size_t>(inner.size(0));
     }
   return out;
 }
 
 template <class GridT, class T>
-Volume volume_from(const DenseBlock<T>& block, const GridGeometry& geometry, std::map<std::string, std::string> metadata) {
+Volume volume_from(const DenseBlock<T>& block, const GridGeometry& geometry,
+                   std::map<std::string, std::string> metadata) {
   ensure_openvdb();
   auto grid = GridT::create(T(0));
   const IndexBox inside = block.box.clipped(geometry);
@@ -119,7 +124,7 @@ IndexBox stored_bounds(const Volume& volume) {
 void for_each_slab(const Volume& volume, const IndexBox& box, int depth,
                    const std::function<void(const DenseBlock<float>&)>& use) {
   if (volume.kind() != VolumeKind::image) throw std::logic_error("image slabs of a labels volume");
-  slabs(*openvdb::GridBase::constGrid<openvdb::FloatGrid>(VdbAccess::grid(volume)), box, std::max(1, depth), use);
+  with_grid(volume, [&](const auto& grid) { slabs(grid, box, std::max(1, depth), use); });
 }
 
 void for_each_slab(const Volume& volume, const IndexBox& box, int depth,
@@ -130,8 +135,8 @@ void for_each_slab(const Volume& volume, const IndexBox& box, int depth,
 
 DenseBlock<float> read_image_block(const Volume& volume, const IndexBox& box) {
   if (volume.kind() != VolumeKind::image) throw std::logic_error("read_image_block on a labels volume");
-  auto grid = openvdb::GridBase::constGrid<openvdb::FloatGrid>(VdbAccess::grid(volume));
-  return read_block<openvdb::FloatGrid, float>(*grid, box);
+  return with_grid(volume,
+                   [&](const auto& grid) { return read_block<std::decay_t<decltype(grid)>, float>(grid, box); });
 }
 
 DenseBlock<std::int32_t> read_label_block(const Volume& volume, const IndexBox& box) {
@@ -166,19 +171,24 @@ void set_all(GridT& grid, const std::vector<std::array<int, 3>>& voxels, typenam
 
 void set_voxels(Volume& volume, const std::vector<std::array<int, 3>>& voxels, double value) {
   if (voxels.empty()) return;
-  if (volume.kind() == VolumeKind::image) {
-    set_all(*VdbAccess::image_grid(volume), voxels, static_cast<float>(value));
-  } else {
-    set_all(*VdbAccess::label_grid(volume), voxels, static_cast<std::int32_t>(value));
+  // An integer image that cannot hold the value becomes float32 first (exact for its values).
+  if (volume.kind() == VolumeKind::image && volume.value_type() != ValueType::float32 &&
+      !holds(volume.value_type(), value)) {
+    volume = as_float32(std::move(volume));
   }
+  with_grid(volume, [&](auto& grid) {
+    using V = typename std::decay_t<decltype(grid)>::ValueType;
+    set_all(grid, voxels, static_cast<V>(value));
+  });
 }
 
 bool is_mask(const Volume& volume) {
   if (volume.kind() != VolumeKind::image) return false;
-  auto grid = openvdb::GridBase::constGrid<openvdb::FloatGrid>(VdbAccess::grid(volume));
-  if (grid->tree().activeVoxelCount() == 0) return true;
-  const auto range = openvdb::tools::minMax(grid->tree());
-  return range.min() == 255.0f && range.max() == 255.0f;
+  return with_grid(volume, [](const auto& grid) {
+    if (grid.tree().activeVoxelCount() == 0) return true;
+    const auto range = openvdb::tools::minMax(grid.tree());
+    return static_cast<double>(range.min()) == 255.0 && static_cast<double>(range.max()) == 255.0;
+  });
 }
 
 }  // namespace core

@@ -25,8 +25,8 @@ openvdb::FloatGrid::Ptr mask_of(const GridT& grid, const GridGeometry& geometry,
   const bool fills_background = has_background && is_selected(typename GridT::ValueType(0));
   auto mask = openvdb::FloatGrid::create(0.0f);
   if (fills_background)
-    mask->fill(openvdb::CoordBBox(openvdb::Coord(0), openvdb::Coord(geometry.size[0] - 1, geometry.size[1] - 1,
-                                                                   geometry.size[2] - 1)),
+    mask->fill(openvdb::CoordBBox(openvdb::Coord(0),
+                                  openvdb::Coord(geometry.size[0] - 1, geometry.size[1] - 1, geometry.size[2] - 1)),
                mask_inside, true);
   std::vector<openvdb::CoordBBox> tiles;  // filled after the accessor is done with the tree
   {
@@ -76,8 +76,7 @@ ValueInterval parse_interval(const std::string& text, const std::string& option)
   constexpr double infinity = std::numeric_limits<double>::infinity();
   ValueInterval range{low.empty() ? -infinity : parse_decimal(low, option, what),
                       high.empty() ? infinity : parse_decimal(high, option, what)};
-  if (range.low > range.high)
-    throw UsageError(option + " range " + text + " is empty (LO > HI)");
+  if (range.low > range.high) throw UsageError(option + " range " + text + " is empty (LO > HI)");
   return range;
 }
 
@@ -92,8 +91,8 @@ Volume select_labels(const Volume& volume, const std::vector<std::int32_t>& labe
     std::string present;
     if (has_background) present = "0";
     for (const auto& entry : counts) present += (present.empty() ? "" : ", ") + std::to_string(entry.first);
-    throw InputError("label " + std::to_string(label) + " is not in the volume; labels present: " +
-                     (present.empty() ? std::string("none") : present));
+    throw InputError("label " + std::to_string(label) +
+                     " is not in the volume; labels present: " + (present.empty() ? std::string("none") : present));
   }
   std::vector<std::int32_t> sorted = labels;
   std::sort(sorted.begin(), sorted.end());
@@ -108,12 +107,13 @@ Volume select_interval(const Volume& volume, const ValueInterval& range) {
   Volume mask;
   if (volume.kind() == VolumeKind::labels) {
     auto grid = openvdb::GridBase::constGrid<openvdb::Int32Grid>(VdbAccess::grid(volume));
-    mask = mask_volume(mask_of(*grid, volume.geometry(), [&](std::int32_t v) { return inside(static_cast<double>(v)); }),
-                       volume);
+    mask = mask_volume(
+        mask_of(*grid, volume.geometry(), [&](std::int32_t v) { return inside(static_cast<double>(v)); }), volume);
   } else {
-    auto grid = openvdb::GridBase::constGrid<openvdb::FloatGrid>(VdbAccess::grid(volume));
-    mask = mask_volume(mask_of(*grid, volume.geometry(), [&](float v) { return inside(static_cast<double>(v)); }),
-                       volume);
+    mask = with_grid(volume, [&](const auto& grid) {
+      return mask_volume(mask_of(grid, volume.geometry(), [&](auto v) { return inside(static_cast<double>(v)); }),
+                         volume);
+    });
   }
   if (mask.stored_voxels() == 0) {
     const ValueRange values = volume.value_range();

@@ -5,15 +5,28 @@
 
 #include <openvdb/openvdb.h>
 
+#include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 
 #include "libcore/volume/volume.h"
 
 namespace core {
 
-//! Calls openvdb::initialize() once per process; safe from any thread.
+//! Grids of 8- and 16-bit integer images. OpenVDB 10 has no such standard grid: these are its
+//! standard 5-4-3 tree on another value type, registered by ensure_openvdb() under OpenVDB's own
+//! type names ("Tree_int16_5_4_3"...). Other OpenVDB programs do not register them.
+using Int16Grid = openvdb::Grid<openvdb::tree::Tree4<std::int16_t, 5, 4, 3>::Type>;
+using UInt16Grid = openvdb::Grid<openvdb::tree::Tree4<std::uint16_t, 5, 4, 3>::Type>;
+using UInt8Grid = openvdb::Grid<openvdb::tree::Tree4<std::uint8_t, 5, 4, 3>::Type>;
+
+//! Calls openvdb::initialize() and registers the integer image grids, once per process; safe from
+//! any thread.
 void ensure_openvdb();
+
+//! The value type of a grid medmesh stores, or nullopt for another grid type.
+std::optional<ValueType> value_type_of(const openvdb::GridBase& grid);
 
 struct VdbAccess {
   //! The grid behind `volume`: an openvdb::FloatGrid for images, an openvdb::Int32Grid for labels.
@@ -21,13 +34,17 @@ struct VdbAccess {
   //! is the caller's responsibility to keep consistent (prefer Volume::set_geometry).
   static openvdb::GridBase::Ptr grid(Volume& volume);
   static openvdb::GridBase::ConstPtr grid(const Volume& volume);
-  //! Null when the volume holds labels.
+  //! Null unless the volume holds a float32 image.
   static openvdb::FloatGrid::Ptr image_grid(Volume& volume);
+  //! The image as a float grid: its own grid when it is float32, else a float copy (same topology,
+  //! exact values). \pre the volume holds an image
+  static openvdb::FloatGrid::ConstPtr float_image(const Volume& volume);
   //! Null when the volume holds an image.
   static openvdb::Int32Grid::Ptr label_grid(Volume& volume);
 
-  //! Wraps `grid` (FloatGrid or Int32Grid, background 0) as a Volume; the grid's transform is
-  //! replaced by `geometry`'s. \throw InputError for another grid type or a singular geometry
+  //! Wraps `grid` (background 0) as a Volume: an Int32Grid as labels, a FloatGrid, Int16Grid,
+  //! UInt16Grid or UInt8Grid as an image; the grid's transform is replaced by `geometry`'s.
+  //! \throw InputError for another grid type or a singular geometry
   static Volume make(openvdb::GridBase::Ptr grid, const GridGeometry& geometry,
                      std::map<std::string, std::string> metadata);
 
@@ -35,5 +52,68 @@ struct VdbAccess {
   //! \throw InputError when the matrix is singular or not finite
   static openvdb::math::Transform::Ptr transform_of(const GridGeometry& geometry);
 };
+
+//! A type as a value, for with_grid_type's callbacks.
+template <class T>
+struct TypeTag {
+  using type = T;
+};
+
+//! Calls f(TypeTag<GridT>{}) for the grid type that stores `type` and returns what f returns.
+template <class F>
+decltype(auto) with_grid_type(ValueType type, F&& f) {
+  switch (type) {
+    case ValueType::int32:
+      return f(TypeTag<openvdb::Int32Grid>{});
+    case ValueType::int16:
+      return f(TypeTag<Int16Grid>{});
+    case ValueType::uint16:
+      return f(TypeTag<UInt16Grid>{});
+    case ValueType::uint8:
+      return f(TypeTag<UInt8Grid>{});
+    case ValueType::float32:
+      break;
+  }
+  return f(TypeTag<openvdb::FloatGrid>{});
+}
+
+//! Calls f(grid) with the volume's grid as its own type (openvdb::FloatGrid, Int32Grid, Int16Grid,
+//! UInt16Grid or UInt8Grid) and returns what f returns: one generic lambda serves every type.
+template <class F>
+decltype(auto) with_grid(const Volume& volume, F&& f) {
+  const openvdb::GridBase::ConstPtr grid = VdbAccess::grid(volume);
+  switch (volume.value_type()) {
+    case ValueType::int32:
+      return f(*openvdb::GridBase::constGrid<openvdb::Int32Grid>(grid));
+    case ValueType::int16:
+      return f(*openvdb::GridBase::constGrid<Int16Grid>(grid));
+    case ValueType::uint16:
+      return f(*openvdb::GridBase::constGrid<UInt16Grid>(grid));
+    case ValueType::uint8:
+      return f(*openvdb::GridBase::constGrid<UInt8Grid>(grid));
+    case ValueType::float32:
+      break;
+  }
+  return f(*openvdb::GridBase::constGrid<openvdb::FloatGrid>(grid));
+}
+
+//! The same for a mutable volume: f gets a non-const grid.
+template <class F>
+decltype(auto) with_grid(Volume& volume, F&& f) {
+  const openvdb::GridBase::Ptr grid = VdbAccess::grid(volume);
+  switch (volume.value_type()) {
+    case ValueType::int32:
+      return f(*openvdb::GridBase::grid<openvdb::Int32Grid>(grid));
+    case ValueType::int16:
+      return f(*openvdb::GridBase::grid<Int16Grid>(grid));
+    case ValueType::uint16:
+      return f(*openvdb::GridBase::grid<UInt16Grid>(grid));
+    case ValueType::uint8:
+      return f(*openvdb::GridBase::grid<UInt8Grid>(grid));
+    case ValueType::float32:
+      break;
+  }
+  return f(*openvdb::GridBase::grid<openvdb::FloatGrid>(grid));
+}
 
 }  // namespace core

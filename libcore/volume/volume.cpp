@@ -6,6 +6,8 @@
 
 #include <cmath>
 #include <mutex>
+#include <stdexcept>
+#include <type_traits>
 
 #include "libcore/errors.h"
 #include "libcore/volume/vdb_access.h"
@@ -14,19 +16,96 @@ namespace core {
 
 struct Volume::Impl {
   VolumeKind kind = VolumeKind::image;
+  ValueType type = ValueType::float32;
   GridGeometry geometry;
   std::map<std::string, std::string> metadata;
-  openvdb::FloatGrid::Ptr image;    // kind == image
-  openvdb::Int32Grid::Ptr labels;   // kind == labels
-
-  openvdb::GridBase::Ptr grid() const {
-    return kind == VolumeKind::image ? openvdb::GridBase::Ptr(image) : openvdb::GridBase::Ptr(labels);
-  }
+  openvdb::GridBase::Ptr grid;  // of `type`
 };
+
+const char* name_of(ValueType type) {
+  switch (type) {
+    case ValueType::float32:
+      return "float32";
+    case ValueType::int32:
+      return "int32";
+    case ValueType::int16:
+      return "int16";
+    case ValueType::uint16:
+      return "uint16";
+    case ValueType::uint8:
+      return "uint8";
+  }
+  return "?";
+}
+
+std::size_t size_of(ValueType type) {
+  switch (type) {
+    case ValueType::int16:
+    case ValueType::uint16:
+      return 2;
+    case ValueType::uint8:
+      return 1;
+    case ValueType::float32:
+    case ValueType::int32:
+      break;
+  }
+  return 4;
+}
+
+namespace {
+
+struct WholeRange {
+  double low, high;
+};
+
+WholeRange whole_range(ValueType type) {
+  switch (type) {
+    case ValueType::int32:
+      return {-2147483648.0, 2147483647.0};
+    case ValueType::int16:
+      return {-32768.0, 32767.0};
+    case ValueType::uint16:
+      return {0.0, 65535.0};
+    case ValueType::uint8:
+      return {0.0, 255.0};
+    case ValueType::float32:
+      break;
+  }
+  return {-16777216.0, 16777216.0};  // the whole numbers float32 holds without a gap
+}
+
+}  // namespace
+
+bool holds(ValueType wider, ValueType type) {
+  if (wider == type) return true;
+  if (type == ValueType::float32) return false;
+  const WholeRange a = whole_range(wider), b = whole_range(type);
+  return a.low <= b.low && b.high <= a.high;
+}
+
+bool holds(ValueType type, double value) {
+  if (type == ValueType::float32) return static_cast<double>(static_cast<float>(value)) == value;
+  const WholeRange r = whole_range(type);
+  return r.low <= value && value <= r.high && value == std::floor(value);
+}
 
 void ensure_openvdb() {
   static std::once_flag once;
-  std::call_once(once, [] { openvdb::initialize(); });
+  std::call_once(once, [] {
+    openvdb::initialize();
+    if (!Int16Grid::isRegistered()) Int16Grid::registerGrid();
+    if (!UInt16Grid::isRegistered()) UInt16Grid::registerGrid();
+    if (!UInt8Grid::isRegistered()) UInt8Grid::registerGrid();
+  });
+}
+
+std::optional<ValueType> value_type_of(const openvdb::GridBase& grid) {
+  if (grid.isType<openvdb::FloatGrid>()) return ValueType::float32;
+  if (grid.isType<openvdb::Int32Grid>()) return ValueType::int32;
+  if (grid.isType<Int16Grid>()) return ValueType::int16;
+  if (grid.isType<UInt16Grid>()) return ValueType::uint16;
+  if (grid.isType<UInt8Grid>()) return ValueType::uint8;
+  return std::nullopt;
 }
 
 namespace {
@@ -82,13 +161,15 @@ openvdb::math::Transform::Ptr VdbAccess::transform_of(const GridGeometry& g) {
   // spacing, and the last row is the origin.
   openvdb::math::Mat4d m = openvdb::math::Mat4d::identity();
   for (int axis = 0; axis < 3; ++axis)
-    for (int c = 0; c < 3; ++c) m(axis, c) = g.direction[static_cast<std::size_t>(c * 3 + axis)] * g.spacing[static_cast<std::size_t>(axis)];
+    for (int c = 0; c < 3; ++c)
+      m(axis, c) = g.direction[static_cast<std::size_t>(c * 3 + axis)] * g.spacing[static_cast<std::size_t>(axis)];
   for (int c = 0; c < 3; ++c) m(3, c) = g.origin[static_cast<std::size_t>(c)];
   for (int r = 0; r < 4; ++r)
     for (int c = 0; c < 4; ++c)
       if (!std::isfinite(m(r, c))) throw InputError("volume geometry is not finite");
   const double determinant = m.getMat3().det();
-  if (!(std::abs(determinant) > 1e-300)) throw InputError("volume geometry is singular (zero spacing or parallel axes)");
+  if (!(std::abs(determinant) > 1e-300))
+    throw InputError("volume geometry is singular (zero spacing or parallel axes)");
   try {
     return openvdb::math::Transform::createLinearTransform(m);
   } catch (const openvdb::Exception& error) {
@@ -96,7 +177,7 @@ openvdb::math::Transform::Ptr VdbAccess::transform_of(const GridGeometry& g) {
   }
 }
 
-Volume::Volume() : impl_(std::make_unique<Impl>()) { impl_->image = openvdb::FloatGrid::create(0.0f); }
+Volume::Volume() : impl_(std::make_unique<Impl>()) { impl_->grid = openvdb::FloatGrid::create(0.0f); }
 Volume::Volume(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 Volume::~Volume() = default;
 Volume::Volume(Volume&&) noexcept = default;
@@ -104,10 +185,10 @@ Volume& Volume::operator=(Volume&&) noexcept = default;
 
 Volume::Volume(const Volume& other) : impl_(std::make_unique<Impl>()) {
   impl_->kind = other.impl_->kind;
+  impl_->type = other.impl_->type;
   impl_->geometry = other.impl_->geometry;
   impl_->metadata = other.impl_->metadata;
-  if (other.impl_->image) impl_->image = other.impl_->image->deepCopy();
-  if (other.impl_->labels) impl_->labels = other.impl_->labels->deepCopy();
+  impl_->grid = other.impl_->grid->deepCopyGrid();
 }
 
 Volume& Volume::operator=(const Volume& other) {
@@ -128,9 +209,10 @@ Volume Volume::from_dense(const DenseVolume& dense) {
   impl->kind = dense.kind;
   impl->metadata = dense.metadata;
   if (dense.kind == VolumeKind::image) {
-    impl->image = grid_from<openvdb::FloatGrid>(dense.image, g);
+    impl->grid = grid_from<openvdb::FloatGrid>(dense.image, g);
   } else {
-    impl->labels = grid_from<openvdb::Int32Grid>(dense.labels, g);
+    impl->type = ValueType::int32;
+    impl->grid = grid_from<openvdb::Int32Grid>(dense.labels, g);
   }
   Volume volume(std::move(impl));
   volume.set_geometry(g);
@@ -142,37 +224,37 @@ DenseVolume Volume::to_dense() const {
   dense.geometry = impl_->geometry;
   dense.kind = impl_->kind;
   dense.metadata = impl_->metadata;
-  if (impl_->kind == VolumeKind::image) {
-    copy_to(*impl_->image, impl_->geometry, dense.image);
-  } else {
-    copy_to(*impl_->labels, impl_->geometry, dense.labels);
-  }
+  with_grid(*this, [&](const auto& grid) {
+    if (impl_->kind == VolumeKind::image) {
+      copy_to(grid, impl_->geometry, dense.image);
+    } else {
+      copy_to(grid, impl_->geometry, dense.labels);
+    }
+  });
   return dense;
 }
 
 VolumeKind Volume::kind() const { return impl_->kind; }
+ValueType Volume::value_type() const { return impl_->type; }
 const GridGeometry& Volume::geometry() const { return impl_->geometry; }
 
 void Volume::set_geometry(const GridGeometry& geometry) {
   auto transform = VdbAccess::transform_of(geometry);
-  impl_->grid()->setTransform(transform);
+  impl_->grid->setTransform(transform);
   impl_->geometry = geometry;
 }
 
 const std::map<std::string, std::string>& Volume::metadata() const { return impl_->metadata; }
 std::map<std::string, std::string>& Volume::metadata() { return impl_->metadata; }
 
-std::size_t Volume::stored_voxels() const {
-  return static_cast<std::size_t>(impl_->grid()->activeVoxelCount());
-}
+std::size_t Volume::stored_voxels() const { return static_cast<std::size_t>(impl_->grid->activeVoxelCount()); }
 
-std::size_t Volume::memory_bytes() const { return static_cast<std::size_t>(impl_->grid()->memUsage()); }
+std::size_t Volume::memory_bytes() const { return static_cast<std::size_t>(impl_->grid->memUsage()); }
 
-std::size_t Volume::dense_bytes() const { return impl_->geometry.voxel_count() * 4; }
+std::size_t Volume::dense_bytes() const { return impl_->geometry.voxel_count() * size_of(impl_->type); }
 
 ValueRange Volume::value_range() const {
-  return impl_->kind == VolumeKind::image ? range_of(*impl_->image, impl_->geometry)
-                                          : range_of(*impl_->labels, impl_->geometry);
+  return with_grid(*this, [&](const auto& grid) { return range_of(grid, impl_->geometry); });
 }
 
 std::map<std::int32_t, std::size_t> Volume::label_counts() const {
@@ -181,7 +263,8 @@ std::map<std::int32_t, std::size_t> Volume::label_counts() const {
   // Runs of equal values are common in label maps: accumulate them before touching the map.
   std::int32_t current = 0;
   std::size_t run = 0;
-  for (auto it = impl_->labels->tree().cbeginValueOn(); it; ++it) {
+  const auto& labels = *openvdb::GridBase::constGrid<openvdb::Int32Grid>(impl_->grid);
+  for (auto it = labels.tree().cbeginValueOn(); it; ++it) {
     const std::int32_t value = *it;
     const std::size_t n = it.isVoxelValue() ? 1 : static_cast<std::size_t>(it.getVoxelCount());
     if (value != current) {
@@ -199,28 +282,57 @@ double Volume::value(int i, int j, int k) const {
   const GridGeometry& g = impl_->geometry;
   if (i < 0 || j < 0 || k < 0 || i >= g.size[0] || j >= g.size[1] || k >= g.size[2]) return 0;
   const openvdb::Coord ijk(i, j, k);
-  if (impl_->kind == VolumeKind::image) return static_cast<double>(impl_->image->getConstAccessor().getValue(ijk));
-  return static_cast<double>(impl_->labels->getConstAccessor().getValue(ijk));
+  return with_grid(*this, [&](const auto& grid) { return static_cast<double>(grid.getConstAccessor().getValue(ijk)); });
 }
 
-openvdb::GridBase::Ptr VdbAccess::grid(Volume& volume) { return volume.impl_->grid(); }
-openvdb::GridBase::ConstPtr VdbAccess::grid(const Volume& volume) { return volume.impl_->grid(); }
-openvdb::FloatGrid::Ptr VdbAccess::image_grid(Volume& volume) { return volume.impl_->image; }
-openvdb::Int32Grid::Ptr VdbAccess::label_grid(Volume& volume) { return volume.impl_->labels; }
+openvdb::GridBase::Ptr VdbAccess::grid(Volume& volume) { return volume.impl_->grid; }
+openvdb::GridBase::ConstPtr VdbAccess::grid(const Volume& volume) { return volume.impl_->grid; }
+openvdb::FloatGrid::Ptr VdbAccess::image_grid(Volume& volume) {
+  return volume.impl_->type == ValueType::float32 ? openvdb::GridBase::grid<openvdb::FloatGrid>(volume.impl_->grid)
+                                                  : nullptr;
+}
+openvdb::Int32Grid::Ptr VdbAccess::label_grid(Volume& volume) {
+  return volume.impl_->kind == VolumeKind::labels ? openvdb::GridBase::grid<openvdb::Int32Grid>(volume.impl_->grid)
+                                                  : nullptr;
+}
+
+openvdb::FloatGrid::ConstPtr VdbAccess::float_image(const Volume& volume) {
+  if (volume.kind() != VolumeKind::image) throw std::logic_error("float_image of a labels volume");
+  return with_grid(volume, [](const auto& grid) -> openvdb::FloatGrid::ConstPtr {
+    using GridT = std::decay_t<decltype(grid)>;
+    if constexpr (std::is_same_v<GridT, openvdb::FloatGrid>) {
+      return openvdb::GridBase::constGrid<openvdb::FloatGrid>(grid.copyGrid());  // shares the tree
+    } else {
+      // Leaf by leaf, tile by tile: the same topology, each value converted (exactly).
+      auto floats = openvdb::FloatGrid::create(0.0f);
+      floats->setTransform(grid.transform().copy());
+      floats->tree().topologyUnion(grid.tree());
+      auto into = floats->getAccessor();
+      for (auto it = grid.tree().cbeginLeaf(); it; ++it) {
+        auto* leaf = into.probeLeaf(it->origin());
+        for (openvdb::Index n = 0; n < GridT::TreeType::LeafNodeType::SIZE; ++n)
+          leaf->setValueOnly(n, static_cast<float>(it->getValue(n)));
+      }
+      auto tile = floats->tree().beginValueOn();
+      tile.setMaxDepth(openvdb::FloatTree::ValueOnIter::LEAF_DEPTH - 1);
+      const auto from = grid.getConstAccessor();
+      for (; tile; ++tile) tile.setValue(static_cast<float>(from.getValue(tile.getCoord())));
+      return floats;
+    }
+  });
+}
 
 Volume VdbAccess::make(openvdb::GridBase::Ptr grid, const GridGeometry& geometry,
                        std::map<std::string, std::string> metadata) {
   ensure_openvdb();
+  const std::optional<ValueType> type = grid ? value_type_of(*grid) : std::nullopt;
+  if (!type)
+    throw InputError("grid type " + (grid ? grid->type() : std::string("null")) +
+                     " is none of float, int32, int16, uint16, uint8");
   auto impl = std::make_unique<Volume::Impl>();
-  if (auto image = openvdb::GridBase::grid<openvdb::FloatGrid>(grid)) {
-    impl->kind = VolumeKind::image;
-    impl->image = image;
-  } else if (auto labels = openvdb::GridBase::grid<openvdb::Int32Grid>(grid)) {
-    impl->kind = VolumeKind::labels;
-    impl->labels = labels;
-  } else {
-    throw InputError("grid type " + (grid ? grid->type() : std::string("null")) + " is neither float nor int32");
-  }
+  impl->type = *type;
+  impl->kind = *type == ValueType::int32 ? VolumeKind::labels : VolumeKind::image;
+  impl->grid = grid;
   impl->metadata = std::move(metadata);
   Volume volume(std::move(impl));
   volume.set_geometry(geometry);

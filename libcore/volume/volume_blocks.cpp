@@ -81,8 +81,9 @@ IndexBox bounds_of(const GridT& grid, const GridGeometry& geometry, Select is_se
     if (!is_selected(*tile)) continue;
     openvdb::CoordBBox bbox;
     tile.getBoundingBox(bbox);
-    grow(box, IndexBox{{bbox.min().x(), bbox.min().y(), bbox.min().z()}, {bbox.max().x(), bbox.max().y(), bbox.max().z()}}
-                  .clipped(geometry));
+    grow(box,
+         IndexBox{{bbox.min().x(), bbox.min().y(), bbox.min().z()}, {bbox.max().x(), bbox.max().y(), bbox.max().z()}}
+             .clipped(geometry));
   }
   return box;
 }
@@ -129,7 +130,8 @@ void read_blocks(const GridT& grid, const IndexBox& box, Select is_selected, std
           for (int y = y0; y <= y1; ++y) {
             const std::size_t first = at(x0, y, z);
             std::memset(inside + first, flag, static_cast<std::size_t>(x1 - x0 + 1));
-            if (values) std::fill(values + first, values + first + static_cast<std::size_t>(x1 - x0 + 1), static_cast<float>(v));
+            if (values)
+              std::fill(values + first, values + first + static_cast<std::size_t>(x1 - x0 + 1), static_cast<float>(v));
           }
       }
     }
@@ -148,13 +150,17 @@ IndexBox selected_bounds(const Volume& volume, const VoxelSelection& selection, 
     const auto labels = openvdb::gridConstPtrCast<openvdb::Int32Grid>(grid);
     if (selection.label) {
       const std::int32_t label = *selection.label;
-      return bounds_of(*labels, geometry, [label](std::int32_t v) { return v == label; }, threads);
+      return bounds_of(
+          *labels, geometry, [label](std::int32_t v) { return v == label; }, threads);
     }
     const double iso = selection.iso;
-    return bounds_of(*labels, geometry, [iso](std::int32_t v) { return static_cast<double>(v) >= iso; }, threads);
+    return bounds_of(
+        *labels, geometry, [iso](std::int32_t v) { return static_cast<double>(v) >= iso; }, threads);
   }
-  const auto image = openvdb::gridConstPtrCast<openvdb::FloatGrid>(grid);
-  return bounds_of(*image, geometry, [selection](float v) { return selection.contains(static_cast<double>(v)); }, threads);
+  return with_grid(volume, [&](const auto& image) {
+    return bounds_of(
+        image, geometry, [selection](auto v) { return selection.contains(static_cast<double>(v)); }, threads);
+  });
 }
 
 void read_box(const Volume& volume, const IndexBox& box, const VoxelSelection& selection, std::uint8_t* inside,
@@ -165,14 +171,18 @@ void read_box(const Volume& volume, const IndexBox& box, const VoxelSelection& s
     const auto& labels = *openvdb::gridConstPtrCast<openvdb::Int32Grid>(grid);
     if (selection.label) {
       const std::int32_t label = *selection.label;
-      read_blocks(labels, box, [label](std::int32_t v) { return v == label; }, inside, values);
+      read_blocks(
+          labels, box, [label](std::int32_t v) { return v == label; }, inside, values);
     } else {
       const double iso = selection.iso;
-      read_blocks(labels, box, [iso](std::int32_t v) { return static_cast<double>(v) >= iso; }, inside, values);
+      read_blocks(
+          labels, box, [iso](std::int32_t v) { return static_cast<double>(v) >= iso; }, inside, values);
     }
   } else {
-    const auto& image = *openvdb::gridConstPtrCast<openvdb::FloatGrid>(grid);
-    read_blocks(image, box, [selection](float v) { return selection.contains(static_cast<double>(v)); }, inside, values);
+    with_grid(volume, [&](const auto& image) {
+      read_blocks(
+          image, box, [selection](auto v) { return selection.contains(static_cast<double>(v)); }, inside, values);
+    });
   }
   // Voxels outside the extent are 0, whatever a foreign file may store there.
   const GridGeometry& g = volume.geometry();

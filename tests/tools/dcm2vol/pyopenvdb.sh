@@ -1,7 +1,8 @@
 # Another reader of our .vdb files: OpenVDB's Python bindings (python3-openvdb, io::File rather than
 # our stream reader) find the grid "image", its metadata, and the values at the world positions
-# the input header gives (an oblique RAS NRRD, converted to LPS). pyopenvdb has no Int32Grid, so
-# labels are checked through volinfo only.
+# the input header gives (an oblique RAS NRRD, converted to LPS), in a file written with --float.
+# pyopenvdb has no Int32Grid, so labels are checked through volinfo only; it does not know the
+# int16 grid a 16-bit scan gets by default either, and says so (what the README states).
 . "$(dirname "$0")/../lib.sh"
 require_python_module pyopenvdb
 "$PY" - <<'PY'
@@ -12,7 +13,18 @@ header = ("NRRD0004\ntype: short\ndimension: 3\nspace: right-anterior-superior\n
 values = [(n * 37) % 500 - 100 for n in range(6 * 5 * 4)]
 open("scan.nrrd", "wb").write(header.encode() + struct.pack(">%dh" % len(values), *values))
 PY
-dcm2vol scan.nrrd --image -o scan.vdb -q
+dcm2vol scan.nrrd --image --float -o scan.vdb -q
+dcm2vol scan.nrrd --image -o short.vdb -q
+[ "$(volinfo short.vdb --json | "$PY" -c 'import json,sys; print(json.load(sys.stdin)["value_type"])')" = int16 ] ||
+  fail "a 16-bit NRRD is not stored as int16"
+"$PY" - <<'PY'
+import pyopenvdb as vdb
+try:
+    vdb.readAll("short.vdb")
+    raise SystemExit("pyopenvdb read an int16 grid: update the README")
+except LookupError as e:
+    assert "Tree_int16_5_4_3" in str(e), e
+PY
 "$PY" - <<'PY'
 import pyopenvdb as vdb
 grids, file_meta = vdb.readAll("scan.vdb")

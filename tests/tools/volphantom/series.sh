@@ -8,8 +8,14 @@ require_python_module numpy
 volphantom --size 40,36,20 --spacing 1.5,1.25,2 --noise 30 --seed 5 -o "dicom a" --truth truth.vdb --json >phantom.json
 [ "$(ls "dicom a" | wc -l)" -eq 20 ] || fail "expected 20 slice files, got $(ls "dicom a" | wc -l)"
 dcm2vol "dicom a" -o image.vdb
+dcm2vol "dicom a" --float -o float.vdb  # for pyopenvdb, which does not know the uint16 grid
 volinfo image.vdb --json >image.json
+volinfo float.vdb --json >float.json
 [ "$(json image.json 'j["kind"]')" = image ] || fail "the phantom is not read as an image"
+# 16-bit unsigned MR pixels, no rescaling: a uint16 grid, the same values as the float32 one.
+[ "$(json image.json 'j["value_type"]')" = uint16 ] || fail "value type $(json image.json 'j["value_type"]')"
+[ "$(json float.json 'j["value_type"]')" = float32 ] || fail "--float gives $(json float.json 'j["value_type"]')"
+[ "$(json image.json 'j["value_range"]')" = "$(json float.json 'j["value_range"]')" ] || fail "uint16 and float32 ranges differ"
 [ "$(json image.json 'j["dimensions"]')" = "[40, 36, 20]" ] || fail "dimensions $(json image.json 'j["dimensions"]')"
 for a in 0 1 2; do
   near "$(json image.json "j['spacing'][$a]")" "$(json phantom.json "j['spacing'][$a]")" 1e-9 || fail "spacing $a"
@@ -46,7 +52,7 @@ for organ in (300, 600, 900, 1200):
     assert abs(near.std() - 30) < 8, (organ, near.std())
 try:
     import pyopenvdb as vdb
-    acc = vdb.read("image.vdb", "image").getConstAccessor()
+    acc = vdb.read("float.vdb", "image").getConstAccessor()
     for k in range(20):
         for j in range(36):
             for i in range(40):

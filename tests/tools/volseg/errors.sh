@@ -35,7 +35,7 @@ expect_failure 2 '^volseg: error: no voxel has a value in 500:600; the values ra
   volseg scan.vdb --threshold 500:600 -o x.vdb
 if "$PY" -c "import pyopenvdb" 2>/dev/null; then
   "$PY" -c 'import pyopenvdb as vdb; g = vdb.Vec3SGrid(); g.name = "velocity"; g.fill((0, 0, 0), (3, 3, 3), (1, 2, 3)); vdb.write("vectors.vdb", [g])'
-  expect_failure 2 '^volseg: error: unexpected grid type .*vec3s.* \(medmesh volumes are float or int32\) \(vectors\.vdb\)$' volseg vectors.vdb --label 1 -o x.vdb
+  expect_failure 2 '^volseg: error: unexpected grid type .*vec3s.* \(medmesh volumes are float, int32, int16, uint16 or uint8\) \(vectors\.vdb\)$' volseg vectors.vdb --label 1 -o x.vdb
   rm vectors.vdb
 else
   echo "SKIP part: python3-openvdb is missing, no vector-grid file to try" >&2

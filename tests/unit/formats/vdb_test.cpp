@@ -11,6 +11,7 @@
 
 #include "libcore/errors.h"
 #include "libcore/volume/vdb_access.h"
+#include "libcore/volume/volume_builder.h"
 #include "tests/support/test_support.h"
 
 namespace {
@@ -219,6 +220,77 @@ TEST(Vdb, LyingSizesInAForeignFileAreRefused) {
   const std::string whole = written_by_openvdb(foreign_image(false), dir);
   std::size_t refused = 0, tried = 0;
   for (std::size_t at = 8; at + 8 <= whole.size(); at += at < 700 ? 1 : 5) {
+    for (const std::int64_t lie : {std::int64_t(0x7fffffff), std::int64_t(-1), -(std::int64_t(1) << 30)}) {
+      std::string changed = whole;
+      std::memcpy(&changed[at], &lie, lie == 0x7fffffff ? 4 : 8);
+      ++tried;
+      try {
+        from_bytes(changed);
+      } catch (const core::InputError& error) {
+        EXPECT_EQ(error.where().path, "test.vdb");
+        ++refused;
+      }
+    }
+  }
+  EXPECT_GT(refused, tried / 2);
+}
+
+// An int16 CT and a uint8 scan: grids of their own type, written and read back exactly; the grid's
+// type and the "value_type" metadata say the type, as OpenVDB's own reader sees them.
+core::Volume integer_image(core::ValueType type, int lo, int hi) {
+  core::DenseVolume d = sample(core::VolumeKind::image);
+  for (std::size_t i = 0; i < d.image.size(); ++i)
+    d.image[i] = i % 4 == 0
+                     ? 0.0f
+                     : static_cast<float>(lo + static_cast<int>((i * 7919) % static_cast<std::size_t>(hi - lo + 1)));
+  core::VolumeBuilder builder(d.geometry, core::VolumeKind::image, type);
+  builder.add_slab(0, 8, d.image.data());
+  builder.add_slab(8, 1, d.image.data() + 8 * 23 * 14);
+  return builder.finish(d.metadata);
+}
+
+TEST(Vdb, IntegerImagesRoundTripInTheirOwnType) {
+  const std::pair<core::ValueType, const char*> cases[] = {{core::ValueType::int16, "Tree_int16_5_4_3"},
+                                                           {core::ValueType::uint16, "Tree_uint16_5_4_3"},
+                                                           {core::ValueType::uint8, "Tree_uint8_5_4_3"}};
+  for (const auto& [type, tree_type] : cases) {
+    const int lo = type == core::ValueType::int16 ? -1024 : 0;
+    const int hi = type == core::ValueType::uint8 ? 255 : type == core::ValueType::int16 ? 3071 : 65535;
+    const core::Volume v = integer_image(type, lo, hi);
+    ASSERT_EQ(v.value_type(), type);
+    const std::string bytes = to_bytes(v);
+    const core::Volume back = from_bytes(bytes);
+    EXPECT_EQ(back.value_type(), type) << tree_type;
+    EXPECT_EQ(back.kind(), core::VolumeKind::image);
+    expect_same_geometry(back.geometry(), v.geometry());
+    EXPECT_EQ(back.to_dense().image, v.to_dense().image) << tree_type;
+    EXPECT_EQ(back.metadata().count("value_type"), 0u);  // the writer's own key
+    // OpenVDB's reader, given the grid types: the descriptor and the metadata state the type.
+    std::istringstream in(bytes, std::ios::binary);
+    openvdb::io::Stream stream(in);
+    const openvdb::GridBase::Ptr grid = stream.getGrids()->front();
+    EXPECT_EQ(grid->type(), tree_type);
+    EXPECT_EQ(grid->metaValue<std::string>("value_type"), core::name_of(type));
+  }
+}
+
+TEST(Vdb, ForeignIntegerGridsAreReadAndChecked) {
+  core::ensure_openvdb();
+  auto grid = core::Int16Grid::create(0);
+  grid->setName("ct");
+  for (int i = 0; i < 40; ++i)
+    for (int j = 0; j < 9; ++j) grid->tree().setValue(openvdb::Coord(i, j, 3), static_cast<std::int16_t>(i * j - 200));
+  grid->tree().addTile(2, openvdb::Coord(128, 0, 0), std::int16_t(-1000), true);
+  test::TempDir dir;
+  const std::string whole = written_by_openvdb(grid, dir);
+  const core::Volume v = from_bytes(whole);
+  EXPECT_EQ(v.value_type(), core::ValueType::int16);
+  EXPECT_EQ(v.value(39, 8, 3), 39 * 8 - 200);
+  EXPECT_EQ(v.value(200, 100, 100), -1000);
+  EXPECT_EQ(v.value(5, 2, 4), 0.0);
+  // Lying sizes in its 2-byte values' chunks and tiles: read or refused, never a crash.
+  std::size_t refused = 0, tried = 0;
+  for (std::size_t at = 8; at + 8 <= whole.size(); at += at < 700 ? 1 : 3) {
     for (const std::int64_t lie : {std::int64_t(0x7fffffff), std::int64_t(-1), -(std::int64_t(1) << 30)}) {
       std::string changed = whole;
       std::memcpy(&changed[at], &lie, lie == 0x7fffffff ? 4 : 8);

@@ -10,6 +10,7 @@
 
 #include "libcore/errors.h"
 #include "libcore/volume/crop.h"
+#include "libcore/volume/dense_block.h"
 
 namespace {
 
@@ -173,6 +174,127 @@ TEST(Converted, LabelsToImageAndBackWhenWhole) {
     EXPECT_NE(e.message().find("x.vdb"), std::string::npos);
     EXPECT_NE(e.message().find("not an int32 label"), std::string::npos);
   }
+}
+
+// A CT-like image of whole numbers in [lo, hi] (with zeros, so the background matters).
+core::DenseVolume whole_image(const core::GridGeometry& g, int lo, int hi) {
+  core::DenseVolume d;
+  d.geometry = g;
+  d.image.resize(g.voxel_count());
+  for (std::size_t n = 0; n < d.image.size(); ++n)
+    d.image[n] =
+        n % 7 == 0
+            ? 0.0f
+            : static_cast<float>(lo + static_cast<int>((n * 2654435761u) % static_cast<std::size_t>(hi - lo + 1)));
+  return d;
+}
+
+core::Volume built_as(const core::DenseVolume& d, core::ValueType type) {
+  core::VolumeBuilder builder(d.geometry, core::VolumeKind::image, type);
+  const std::size_t plane = static_cast<std::size_t>(d.geometry.size[0]) * static_cast<std::size_t>(d.geometry.size[1]);
+  for (int k0 = 0; k0 < d.geometry.size[2]; k0 += core::VolumeBuilder::slab_depth) {
+    const int depth = std::min(core::VolumeBuilder::slab_depth, d.geometry.size[2] - k0);
+    builder.add_slab(k0, depth, d.image.data() + static_cast<std::size_t>(k0) * plane);
+  }
+  return builder.finish({});
+}
+
+TEST(ValueType, HoldsWhatItsRangeHolds) {
+  using core::ValueType;
+  EXPECT_TRUE(core::holds(ValueType::int16, ValueType::uint8));
+  EXPECT_TRUE(core::holds(ValueType::uint16, ValueType::uint8));
+  EXPECT_FALSE(core::holds(ValueType::uint16, ValueType::int16));
+  EXPECT_FALSE(core::holds(ValueType::int16, ValueType::uint16));
+  EXPECT_TRUE(core::holds(ValueType::float32, ValueType::uint16));
+  EXPECT_FALSE(core::holds(ValueType::float32, ValueType::int32));
+  EXPECT_FALSE(core::holds(ValueType::uint8, ValueType::float32));
+  EXPECT_TRUE(core::holds(ValueType::int16, -32768.0));
+  EXPECT_FALSE(core::holds(ValueType::int16, 32768.0));
+  EXPECT_FALSE(core::holds(ValueType::int16, 1.5));
+  EXPECT_FALSE(core::holds(ValueType::uint8, -1.0));
+  EXPECT_TRUE(core::holds(ValueType::float32, 0.25));
+  EXPECT_FALSE(core::holds(ValueType::float32, 0.1));
+  EXPECT_EQ(core::size_of(ValueType::int16), 2u);
+  EXPECT_EQ(core::size_of(ValueType::uint8), 1u);
+  EXPECT_STREQ(core::name_of(ValueType::uint16), "uint16");
+}
+
+TEST(VolumeBuilder, AnInt16ImageIsTheFloatImageAtHalfTheBytes) {
+  const core::DenseVolume d = whole_image(geometry({37, 29, 27}), -1024, 3071);
+  const core::Volume floats = core::Volume::from_dense(d);
+  const core::Volume shorts = built_as(d, core::ValueType::int16);
+  EXPECT_EQ(shorts.value_type(), core::ValueType::int16);
+  EXPECT_EQ(shorts.kind(), core::VolumeKind::image);
+  expect_same_voxels(shorts, floats);
+  EXPECT_EQ(shorts.dense_bytes(), 2 * d.geometry.voxel_count());
+  // Each of the 5 x 4 x 4 leaves holds its 512 values in 2 bytes instead of 4 (masks and nodes the same).
+  EXPECT_GE(floats.memory_bytes(), shorts.memory_bytes() + 80u * 512u * 2u);
+  const core::ValueRange a = shorts.value_range(), b = floats.value_range();
+  EXPECT_EQ(a.min, b.min);
+  EXPECT_EQ(a.max, b.max);
+  // Every reader of image values sees the same floats.
+  const core::DenseVolume back = shorts.to_dense();
+  EXPECT_EQ(back.image, d.image);
+  const core::IndexBox box{{3, 2, 5}, {30, 20, 26}};
+  EXPECT_EQ(core::read_image_block(shorts, box).values, core::read_image_block(floats, box).values);
+  const core::Volume as_floats = core::as_float32(shorts);
+  EXPECT_EQ(as_floats.value_type(), core::ValueType::float32);
+  expect_same_voxels(as_floats, floats);
+  EXPECT_EQ(as_floats.memory_bytes(), floats.memory_bytes());
+  const core::Volume copy = shorts;  // a deep copy keeps the type
+  EXPECT_EQ(copy.value_type(), core::ValueType::int16);
+  expect_same_voxels(copy, shorts);
+}
+
+TEST(VolumeBuilder, AnIntegerImageWidensWhenASlabDoesNotFit) {
+  const core::GridGeometry g = geometry({11, 9, 24});
+  core::DenseVolume d = whole_image(g, 0, 255);
+  const std::size_t plane = 99;
+  // Slab 2 has 300 (uint8 -> int16), slab 3 a negative value (still int16).
+  d.image[8 * plane + 5] = 300;
+  d.image[16 * plane + 7] = -7;
+  core::Volume v = built_as(d, core::ValueType::uint8);
+  EXPECT_EQ(v.value_type(), core::ValueType::int16);
+  expect_same_voxels(v, core::Volume::from_dense(d));
+  // 70000 fits none of the integer types; 0.5 is not whole: float32, exactly.
+  for (float odd : {70000.0f, 0.5f}) {
+    core::DenseVolume e = d;
+    e.image[20 * plane + 3] = odd;
+    v = built_as(e, core::ValueType::uint8);
+    EXPECT_EQ(v.value_type(), core::ValueType::float32) << odd;
+    expect_same_voxels(v, core::Volume::from_dense(e));
+  }
+  // uint16 does not hold int16's negatives: a negative value in a uint16 image goes to float32.
+  core::DenseVolume f = whole_image(g, 0, 60000);
+  f.image[9 * plane] = -1;
+  v = built_as(f, core::ValueType::uint16);
+  EXPECT_EQ(v.value_type(), core::ValueType::float32);
+  expect_same_voxels(v, core::Volume::from_dense(f));
+}
+
+TEST(VolumeBuilder, LabelsBecomeAnImageOfTheTypeAsked) {
+  const core::GridGeometry g = geometry({9, 10, 16});
+  core::VolumeBuilder builder(g, core::VolumeKind::labels);
+  std::vector<std::int32_t> labels(90 * 8, 3);
+  builder.add_slab(0, 8, labels.data());
+  builder.make_image(core::ValueType::uint8);
+  std::vector<float> image(90 * 8, 200.0f);
+  builder.add_slab(8, 8, image.data());
+  const core::Volume v = builder.finish({});
+  EXPECT_EQ(v.value_type(), core::ValueType::uint8);
+  EXPECT_EQ(v.value(1, 2, 3), 3.0);
+  EXPECT_EQ(v.value(1, 2, 12), 200.0);
+  EXPECT_THROW(core::VolumeBuilder(g, core::VolumeKind::labels, core::ValueType::int16), std::logic_error);
+  EXPECT_THROW(core::VolumeBuilder(g, core::VolumeKind::image, core::ValueType::int32), std::logic_error);
+}
+
+TEST(SparseCrop, KeepsAnIntegerImagesType) {
+  const core::DenseVolume d = whole_image(geometry({21, 13, 27}), -1000, 2000);
+  const core::Volume shorts = built_as(d, core::ValueType::int16);
+  const core::CropBox box = core::parse_crop_box("2:17,1:12,3:25");
+  const core::Volume cut = core::crop(shorts, box);
+  EXPECT_EQ(cut.value_type(), core::ValueType::int16);
+  expect_same_voxels(cut, core::Volume::from_dense(core::crop(d, box)));
 }
 
 }  // namespace

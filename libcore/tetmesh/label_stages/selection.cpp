@@ -99,7 +99,7 @@ Selection select_labels(const Volume& volume, const std::vector<std::int32_t>& l
   s.label_of.push_back(0);
   if (is_mask) {
     s.label_of.push_back(1);
-    const auto grid = openvdb::GridBase::constGrid<openvdb::FloatGrid>(VdbAccess::grid(volume));
+    const auto grid = VdbAccess::float_image(volume);  // a mask of another value type (uint8 255s): a float copy
     fill_block(
         grid->tree(), [](float value) -> std::uint8_t { return value > 127.5f ? 1 : 0; }, volume, s);
   } else {

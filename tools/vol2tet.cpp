@@ -258,20 +258,36 @@ void run(const core::cli::Args& args, core::cli::Report& report) {
   std::size_t lost = 0;
   for (const auto& l : result.labels) {
     nlohmann::json lost_parts = nlohmann::json::array(), dropped = nlohmann::json::array();
-    nlohmann::json partly_lost = nlohmann::json::array();
+    nlohmann::json partly_lost = nlohmann::json::array(), each = nlohmann::json::array();
+    double hausdorff_max = 0;
     for (const auto& c : result.components) {
       if (c.label != l.label) continue;
+      const double fraction = static_cast<double>(c.voxels_covered) / static_cast<double>(c.voxels);
+      // Infinite (the label has no triangle) is null in JSON.
+      const nlohmann::json distance =
+          std::isfinite(c.hausdorff_max) ? nlohmann::json(c.hausdorff_max) : nlohmann::json();
+      nlohmann::json entry = {{"voxels", c.voxels},
+                              {"voxels_covered", c.voxels_covered},
+                              {"covered", fraction},
+                              {"hausdorff_max", distance},
+                              {"farthest", {c.farthest.x, c.farthest.y, c.farthest.z}},
+                              {"position", {c.position.x, c.position.y, c.position.z}},
+                              {"dropped", c.is_dropped},
+                              {"partly_lost", c.is_partly_lost}};
+      if (!c.is_dropped) hausdorff_max = std::max(hausdorff_max, c.hausdorff_max);
+      each.push_back(entry);
       if (c.is_partly_lost) {
-        const double fraction = static_cast<double>(c.voxels_covered) / static_cast<double>(c.voxels);
-        partly_lost.push_back({{"voxels", c.voxels},
-                               {"voxels_covered", c.voxels_covered},
-                               {"covered", fraction},
-                               {"position", {c.position.x, c.position.y, c.position.z}}});
+        entry.erase("dropped");
+        entry.erase("partly_lost");
+        partly_lost.push_back(entry);
         core::log::warn("label " + std::to_string(l.label) + ": a component of " + std::to_string(c.voxels) +
                         " voxels at (" + core::cli::format_number(c.position.x, 4) + ", " +
                         core::cli::format_number(c.position.y, 4) + ", " + core::cli::format_number(c.position.z, 4) +
                         ") mm is partly lost: " + core::cli::format_number(100 * fraction, 3) +
-                        "% of its voxels covered (" + where + ")");
+                        "% of its voxels covered, its surface up to " + core::cli::format_number(c.hausdorff_max, 3) +
+                        " mm from the mesh at (" + core::cli::format_number(c.farthest.x, 4) + ", " +
+                        core::cli::format_number(c.farthest.y, 4) + ", " + core::cli::format_number(c.farthest.z, 4) +
+                        ") (" + where + ")");
       }
       if (c.is_meshed) continue;
       const nlohmann::json part = {{"voxels", c.voxels}, {"position", {c.position.x, c.position.y, c.position.z}}};
@@ -295,6 +311,8 @@ void run(const core::cli::Args& args, core::cli::Report& report) {
         {"dropped", dropped},
         {"thin_voxels", l.thin_voxels},
         {"components_partly_lost", partly_lost},
+        {"component_list", each},
+        {"hausdorff_max", std::isfinite(hausdorff_max) ? nlohmann::json(hausdorff_max) : nlohmann::json()},
         {"voxels_covered", l.voxels_covered},
         {"covered", l.voxels > 0 ? static_cast<double>(l.voxels_covered) / static_cast<double>(l.voxels) : 0.0},
         {"volume_error", l.voxel_volume > 0 ? l.volume / l.voxel_volume - 1 : 0.0},

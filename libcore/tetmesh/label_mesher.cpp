@@ -91,7 +91,10 @@ LabelMeshResult mesh_labels(const Volume& volume, const LabelMeshParams& given, 
       result.initial_points = best.mesh.initial_points;
       assemble(best, p.selection, result);
       const std::vector<std::size_t> covered = covered_voxels(best.mesh, p.selection.block, p.components);
-      summarise(p.selection, p.components, p.is_dropped, p.thin, covered, best.mesh.tet_subdomain, g, result);
+      const std::vector<ComponentDistance> distances =
+          component_distances(best.mesh, p.selection.block, p.components, p.is_dropped, params.threads);
+      summarise(p.selection, p.components, p.is_dropped, p.thin, covered, distances, best.mesh.tet_subdomain, g,
+                result);
       break;
     }
     scale *= std::max(1.1, 1.05 * std::cbrt(static_cast<double>(tets) / static_cast<double>(params.max_tets)));

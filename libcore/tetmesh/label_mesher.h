@@ -85,6 +85,11 @@ struct LabelComponent {
   std::size_t voxels_covered = 0;  //!< its voxels whose centre lies in a tet of the label
   //! Meshed, but fewer than 95% of its voxels covered: a thin part or crevice was cut off.
   bool is_partly_lost = false;
+  //! Its own Hausdorff distance, mm: the largest distance of its marching-cubes vertices (midpoints
+  //! to its neighbours of other labels) to the boundary and interface triangles of its label;
+  //! infinite when the label has none, 0 for a dropped component.
+  double hausdorff_max = 0;
+  Vec3 farthest;  //!< where that distance is, world mm
 };
 
 struct LabelSummary {

@@ -59,8 +59,8 @@ std::vector<std::size_t> covered_voxels(const CgalMesh& m, const LabelBlock& b, 
 }
 
 void summarise(const Selection& s, const Components& c, const std::vector<bool>& is_dropped, const ThinParts& thin,
-               const std::vector<std::size_t>& covered, const std::vector<int>& tet_subdomain, const GridGeometry& g,
-               LabelMeshResult& result) {
+               const std::vector<std::size_t>& covered, const std::vector<ComponentDistance>& distances,
+               const std::vector<int>& tet_subdomain, const GridGeometry& g, LabelMeshResult& result) {
   const double voxel_volume = g.spacing[0] * g.spacing[1] * g.spacing[2];
   result.labels.assign(s.label_of.size() - 1, LabelSummary{});
   result.components.clear();
@@ -83,6 +83,10 @@ void summarise(const Selection& s, const Components& c, const std::vector<bool>&
     comp.is_meshed = covered[k] > 0;
     comp.voxels_covered = covered[k];
     comp.is_partly_lost = comp.is_meshed && static_cast<double>(covered[k]) < kPartlyLostBelow * n;
+    comp.hausdorff_max = distances[k].max;
+    const Vec3 f = distances[k].farthest;
+    comp.farthest = g.to_world(f.x / s.block.spacing[0] + s.first[0], f.y / s.block.spacing[1] + s.first[1],
+                               f.z / s.block.spacing[2] + s.first[2]);
     LabelSummary& l = result.labels[sub - 1];
     ++l.components;
     if (comp.is_dropped) ++l.components_dropped;

@@ -7,6 +7,7 @@
 
 #include "libcore/tetmesh/label_mesh_cgal.h"
 #include "libcore/tetmesh/label_mesher.h"
+#include "libcore/tetmesh/label_stages/component_distance.h"
 #include "libcore/tetmesh/label_stages/components.h"
 #include "libcore/tetmesh/label_stages/selection.h"
 #include "libcore/tetmesh/label_stages/thickness.h"
@@ -18,9 +19,9 @@ namespace core::label_stages {
 std::vector<std::size_t> covered_voxels(const detail::CgalMesh& m, const detail::LabelBlock& b, const Components& c);
 
 //! Sets `result.labels` and `result.components` from the selection, components, thin parts, the
-//! coverage and `result.mesh` (whose tets are in subdomains `tet_subdomain`).
+//! coverage, each component's distance and `result.mesh` (whose tets are in subdomains `tet_subdomain`).
 void summarise(const Selection& s, const Components& c, const std::vector<bool>& is_dropped, const ThinParts& thin,
-               const std::vector<std::size_t>& covered, const std::vector<int>& tet_subdomain, const GridGeometry& g,
-               LabelMeshResult& result);
+               const std::vector<std::size_t>& covered, const std::vector<ComponentDistance>& distances,
+               const std::vector<int>& tet_subdomain, const GridGeometry& g, LabelMeshResult& result);
 
 }  // namespace core::label_stages

@@ -23,5 +23,14 @@ echo "sheet: Hausdorff max $thin_max mm with thin sizing, $plain_max mm without"
 vol2tet sheet.vdb --label 4 -o coarse --no-thin --size 6 --min-dihedral 0 --max-dihedral 180 --json >coarse.json 2>coarse.err
 [ "$(json coarse.json "[(p['voxels'], p['covered'] < 0.95, p['voxels_covered'] < 1710) for p in j['labels']['4']['components_partly_lost']]")" = "[(1800, True, True)]" ] ||
   fail "coarse: partly lost $(json coarse.json "j['labels']['4']['components_partly_lost']")"
-grep -Eq '^vol2tet: warning: label 4: a component of 1800 voxels at \(.*\) mm is partly lost: [0-9.]+% of its voxels covered \(sheet\.vdb\)$' coarse.err ||
+grep -Eq '^vol2tet: warning: label 4: a component of 1800 voxels at \(.*\) mm is partly lost: [0-9.]+% of its voxels covered, its surface up to [0-9.]+ mm from the mesh at \(.*\) \(sheet\.vdb\)$' coarse.err ||
   fail "no partly-lost warning: $(cat coarse.err)"
+# Each component's own Hausdorff max (its marching-cubes vertices to its label's triangles): the
+# coarse mesh's lost parts are more than a voxel away, the thin-sized mesh keeps within half a voxel,
+# as the hausdorff tool measures between the two surfaces.
+[ "$(json coarse.json "j['labels']['4']['component_list'][0]['hausdorff_max'] > 1")" = True ] ||
+  fail "coarse: component Hausdorff max $(json coarse.json "j['labels']['4']['component_list']")"
+[ "$(json thin.json "j['labels']['4']['hausdorff_max'] < 0.5 and j['labels']['4']['component_list'][0]['partly_lost'] == False")" = True ] ||
+  fail "thin: component Hausdorff max $(json thin.json "j['labels']['4']['component_list']")"
+near "$(json thin.json "j['labels']['4']['hausdorff_max']")" "$(json h_thin.json "j['vertices']['b_to_a_max']")" 0.05 ||
+  fail "thin: component Hausdorff max $(json thin.json "j['labels']['4']['hausdorff_max']") against the hausdorff tool's $(json h_thin.json "j['vertices']")"

@@ -66,11 +66,31 @@ bool is_vr(const char* vr) {
   return false;
 }
 
-// A failure of the walk: where, and what; the caller may try the other VR encoding first.
+// A failure of the walk: where, and what; the caller may try the other VR encoding first, unless
+// the failure is final (the encoding was right, the element is wrong).
 struct Misfit {
   std::uint64_t at;
   std::string what;
+  bool is_final = false;
 };
+
+// GDCM reads the image pixel module's numbers through gdcm::Attribute, which asserts (aborting the
+// process) when the file's explicit VR is neither the dictionary's (US for these, IS for
+// NumberOfFrames) nor UN, the unknown VR, which it takes as the dictionary's.
+void check_image_module_vr(const Header& h, std::uint64_t at) {
+  struct Expected {
+    std::uint16_t element;
+    const char* vr;
+  };
+  static const Expected expected[] = {{0x0002, "US"}, {0x0006, "US"}, {0x0008, "IS"}, {0x0010, "US"}, {0x0011, "US"},
+                                      {0x0100, "US"}, {0x0101, "US"}, {0x0102, "US"}, {0x0103, "US"}};
+  if (h.tag.group != 0x0028) return;
+  for (const Expected& e : expected)
+    if (h.tag.element == e.element && (h.vr[0] != e.vr[0] || h.vr[1] != e.vr[1]) && !(h.vr[0] == 'U' && h.vr[1] == 'N'))
+      throw Misfit{
+          at, "element " + tag_text(h.tag) + " has VR " + std::string(h.vr, 2) + ", the image module needs " + e.vr,
+          /*is_final=*/true};
+}
 
 //! The bytes the walk reads: the file's, or its deflated data set's once inflated.
 class Source {
@@ -205,6 +225,7 @@ class Walker {
     if (depth > deepest_nesting) throw Misfit{at, "sequences nested deeper than " + std::to_string(deepest_nesting)};
     while (at < end) {
       const Header h = header(at, end);
+      if (depth == 0 && enc_.is_explicit) check_image_module_vr(h, at);
       if (h.tag.is(0xfffe, 0xe00d)) {
         if (until_delimiter) return at + h.size;
         throw Misfit{at, "an item delimiter outside an item"};
@@ -394,6 +415,7 @@ void check_dicom_structure(const std::string& path) {
     Walker(file, size, encoding).data_set(at, size, 0, false);
   } catch (const Misfit& misfit) {
     try {
+      if (misfit.is_final) throw;
       Encoding other = encoding;
       other.is_explicit = !other.is_explicit;
       Walker(file, size, other).data_set(at, size, 0, false);

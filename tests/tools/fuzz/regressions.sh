@@ -67,6 +67,15 @@ for folder in "$regressions"/*/; do
     [ "$target" = dicom ] && path=$case
     status=0
     "$tool" "$path" --json >"$WORK/.out" 2>"$WORK/.err" || status=$?
+    # A folder of several series: each is read, as the fuzz target reads them all.
+    if [ "$target" = dicom ] && grep -q "series found: pick one" "$WORK/.err"; then
+      n=$(sed -n 's/.*error: \([0-9]*\) series found.*/\1/p' "$WORK/.err")
+      for series in $(seq 1 "$n"); do
+        status=0
+        "$tool" "$path" --series "$series" --json >"$WORK/.out" 2>"$WORK/.err" || status=$?
+        [ "$status" -eq 0 ] || [ "$status" -eq 2 ] || break
+      done
+    fi
     case $status in
       0) ;;
       3) [ "$tool" = volinfo ] && fail "volinfo on $(basename "$input") exited 3: $(cat "$WORK/.err")" ;&

@@ -1053,6 +1053,40 @@ TEST(DicomBadInput, ElementLongerThanTheFileRefusedBeforeGdcm) {
   EXPECT_NE(std::string(e.what()).find("element (0028,0010) declares 65535 bytes"), std::string::npos) << e.what();
 }
 
+// Debian's GDCM reads Rows, Columns, BitsAllocated... through gdcm::Attribute, which asserts (SIGABRT)
+// when the file's explicit VR is not the dictionary's (fuzz finding 11): refused before GDCM reads
+// the image. UN, the unknown VR, GDCM reads as the dictionary's, and so do we.
+TEST(DicomBadInput, ImageModuleElementOfTheWrongVrRefusedBeforeGdcm) {
+  for (const std::string& element :
+       {std::string("\x10\x00", 2), std::string("\x11\x00", 2), std::string("\x00\x01", 2)}) {
+    test::TempDir dir;
+    Series s;
+    s.slices = 1;
+    const std::vector<std::string> files = write_series(dir.path(), s);
+    std::string bytes = test::read_file(files[0]);
+    const std::size_t at = bytes.find(std::string("\x28\x00", 2) + element + "US");
+    ASSERT_NE(at, std::string::npos);
+    bytes[at + 4] = 'S';  // SS: the same header layout, another VR
+    test::write_file(files[0], bytes);
+    const core::InputError e = input_error([&] { formats::scan_dicom({dir.path()}); });
+    EXPECT_EQ(e.where().path, files[0]);
+    EXPECT_EQ(e.where().byte, static_cast<std::int64_t>(at));
+    EXPECT_NE(std::string(e.what()).find("has VR SS, the image module needs US"), std::string::npos) << e.what();
+  }
+  test::TempDir dir;
+  Series s;
+  s.slices = 2;
+  const std::vector<std::string> files = write_series(dir.path(), s);
+  std::string bytes = test::read_file(files[0]);
+  const std::size_t at = bytes.find(std::string("\x28\x00\x10\x00US\x02\x00", 8));
+  ASSERT_NE(at, std::string::npos);
+  bytes.replace(at + 4, 4, std::string("UN\0\0\x02\0\0\0", 8));  // UN has a 32-bit length
+  test::write_file(files[0], bytes);
+  const formats::DicomScan scan = formats::scan_dicom({dir.path()});
+  ASSERT_EQ(scan.series.size(), 1u);
+  expect_series(formats::read_dicom_series(scan, 1, {}), s);
+}
+
 TEST(DicomBadInput, OverMaxVoxelsRefusedBeforeAllocating) {
   test::TempDir dir;
   Series s;

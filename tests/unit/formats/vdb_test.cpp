@@ -212,14 +212,12 @@ TEST(Vdb, FilesOfOpenVdbsOwnWriterAreRead) {
   EXPECT_EQ(l.label_counts(), (std::map<std::int32_t, std::size_t>{{4, 1000}, {9, 1}}));
 }
 
-// A file that is not medmesh's has no content hash: its structure is checked before OpenVDB,
-// which trusts every size. Each 4- and 8-byte field overwritten with a lying size must be read or
-// refused with an InputError naming the file (OpenVDB alone allocated the sizes, or aborted).
-TEST(Vdb, LyingSizesInAForeignFileAreRefused) {
-  test::TempDir dir;
-  const std::string whole = written_by_openvdb(foreign_image(false), dir);
+// Each 4- and 8-byte field of `whole` from byte 8 on (every byte up to 700, then every `step`th)
+// overwritten with a lying size: read, or refused with an InputError naming the file, and refused
+// more often than not.
+void expect_lying_sizes_read_or_refused(const std::string& whole, std::size_t step) {
   std::size_t refused = 0, tried = 0;
-  for (std::size_t at = 8; at + 8 <= whole.size(); at += at < 700 ? 1 : 5) {
+  for (std::size_t at = 8; at + 8 <= whole.size(); at += at < 700 ? 1 : step) {
     for (const std::int64_t lie : {std::int64_t(0x7fffffff), std::int64_t(-1), -(std::int64_t(1) << 30)}) {
       std::string changed = whole;
       std::memcpy(&changed[at], &lie, lie == 0x7fffffff ? 4 : 8);
@@ -233,6 +231,15 @@ TEST(Vdb, LyingSizesInAForeignFileAreRefused) {
     }
   }
   EXPECT_GT(refused, tried / 2);
+}
+
+// A file that is not medmesh's has no content hash: its structure is checked before OpenVDB,
+// which trusts every size. Each 4- and 8-byte field overwritten with a lying size must be read or
+// refused with an InputError naming the file (OpenVDB alone allocated the sizes, or aborted).
+TEST(Vdb, LyingSizesInAForeignFileAreRefused) {
+  test::TempDir dir;
+  const std::string whole = written_by_openvdb(foreign_image(false), dir);
+  expect_lying_sizes_read_or_refused(whole, 5);
 }
 
 // An int16 CT and a uint8 scan: grids of their own type, written and read back exactly; the grid's
@@ -289,21 +296,7 @@ TEST(Vdb, ForeignIntegerGridsAreReadAndChecked) {
   EXPECT_EQ(v.value(200, 100, 100), -1000);
   EXPECT_EQ(v.value(5, 2, 4), 0.0);
   // Lying sizes in its 2-byte values' chunks and tiles: read or refused, never a crash.
-  std::size_t refused = 0, tried = 0;
-  for (std::size_t at = 8; at + 8 <= whole.size(); at += at < 700 ? 1 : 3) {
-    for (const std::int64_t lie : {std::int64_t(0x7fffffff), std::int64_t(-1), -(std::int64_t(1) << 30)}) {
-      std::string changed = whole;
-      std::memcpy(&changed[at], &lie, lie == 0x7fffffff ? 4 : 8);
-      ++tried;
-      try {
-        from_bytes(changed);
-      } catch (const core::InputError& error) {
-        EXPECT_EQ(error.where().path, "test.vdb");
-        ++refused;
-      }
-    }
-  }
-  EXPECT_GT(refused, tried / 2);
+  expect_lying_sizes_read_or_refused(whole, 3);
 }
 
 TEST(Vdb, UnwritableTargetIsAnOutputError) {

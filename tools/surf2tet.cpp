@@ -316,9 +316,26 @@ void run(const core::cli::Args& args, core::cli::Report& report) {
     report.add("junction_edges", prepared.material_check->junction_edges);
     report.add("interface_faces", material_faces->interface_faces);
     report.add("mismatched_faces", material_faces->mismatched_faces);
+    report.add("unrecovered_faces", material_faces->unrecovered_faces);
+    report.add("replacement_faces", material_faces->replacement_faces);
+    if (material_faces->unrecovered_faces > 0) {
+      nlohmann::json lost = nlohmann::json::array();
+      for (const auto& m : material_faces->unrecovered)
+        lost.push_back("face " + std::to_string(m.face) + " at " + core::position_text(m.centroid) +
+                       " between labels " + std::to_string(m.pair[0]) + "|" + std::to_string(m.pair[1]));
+      report.add("unrecovered_face_list", lost);
+      core::log::warn("tetgen split " + std::to_string(material_faces->unrecovered_faces) +
+                      " surface faces by points a little off them (first: " + lost.front().get<std::string>() +
+                      "); their tets' " + std::to_string(material_faces->replacement_faces) +
+                      " faces between the same labels are written instead (" + name + ")");
+    }
+    nlohmann::json listed = nlohmann::json::array();
+    for (const auto& m : material_faces->mismatches) listed.push_back(core::mismatch_text(m));
+    if (!listed.empty()) report.add("mismatched_face_list", listed);
     if (material_faces->mismatched_faces > 0)
       core::log::warn(std::to_string(material_faces->mismatched_faces) +
-                      " faces are not shared by exactly the tets of the two materials they separate (" + name + ")");
+                      " faces are not shared by exactly the tets of the two materials they separate (" + name +
+                      "): " + core::mismatch_text(material_faces->mismatches.front()));
   }
   nlohmann::json phases = nlohmann::json::object();
   for (const auto& phase : result.phases) phases[phase.name] = phase.seconds;

@@ -202,42 +202,50 @@ MaterialPlc material_plc(const SurfaceMesh& mesh, const MaterialCheck& check, co
   return result;
 }
 
-MaterialFaces material_faces(TetMesh& tets, const std::vector<MaterialPair>& pairs) {
-  MaterialFaces result;
-  result.faces = tets.faces.size();
-  // The tets on each face, found by sorting: the faces by their sorted corners,
-  // and every tet face whose three corners are all on the surface (few of a
-  // fine mesh's faces) the same way, then one merge. A hash map of all the
-  // tets' faces took longer than TetGen's output on the frog's 17 million tets.
-  struct TetsOnFace {
-    int first = -1, second = -1;
-  };
+namespace {
+
+// The (up to two) tets of which a face is a face.
+struct TetsOnFace {
+  int first = -1, second = -1;
+};
+
+std::array<int, 3> sorted_corners(std::array<int, 3> k) {
+  std::sort(k.begin(), k.end());
+  return k;
+}
+
+constexpr int opposite[4][3] = {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}};
+
+std::array<int, 3> tet_face(const TetMesh& tets, std::size_t t, int i) {
+  const auto& q = tets.tets[t];
+  return {q[static_cast<std::size_t>(opposite[i][0])], q[static_cast<std::size_t>(opposite[i][1])],
+          q[static_cast<std::size_t>(opposite[i][2])]};
+}
+
+// The tets on each face, found by sorting: the faces by their sorted corners, and every tet face
+// whose three corners are all on the surface (few of a fine mesh's faces) the same way, then one
+// merge. A hash map of all the tets' faces took longer than TetGen's output on the frog's 17
+// million tets.
+std::vector<TetsOnFace> tets_on_faces(const TetMesh& tets) {
   struct Keyed {
     std::array<int, 3> key;
     int index;  // face or tet
     bool operator<(const Keyed& o) const { return key != o.key ? key < o.key : index < o.index; }
   };
-  const auto sorted = [](std::array<int, 3> k) {
-    std::sort(k.begin(), k.end());
-    return k;
-  };
   std::vector<char> on_surface(tets.points.size(), 0);
   std::vector<Keyed> faces;
   faces.reserve(tets.faces.size());
   for (std::size_t n = 0; n < tets.faces.size(); ++n) {
-    faces.push_back({sorted(tets.faces[n]), static_cast<int>(n)});
+    faces.push_back({sorted_corners(tets.faces[n]), static_cast<int>(n)});
     for (const int v : tets.faces[n]) on_surface[static_cast<std::size_t>(v)] = 1;
   }
-  static constexpr int opposite[4][3] = {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}};
   std::vector<Keyed> tet_faces;
   for (std::size_t t = 0; t < tets.tets.size(); ++t)
-    for (const auto& o : opposite) {
-      const std::array<int, 3> k = {tets.tets[t][static_cast<std::size_t>(o[0])],
-                                    tets.tets[t][static_cast<std::size_t>(o[1])],
-                                    tets.tets[t][static_cast<std::size_t>(o[2])]};
+    for (int i = 0; i < 4; ++i) {
+      const std::array<int, 3> k = tet_face(tets, t, i);
       if (on_surface[static_cast<std::size_t>(k[0])] && on_surface[static_cast<std::size_t>(k[1])] &&
           on_surface[static_cast<std::size_t>(k[2])])
-        tet_faces.push_back({sorted(k), static_cast<int>(t)});
+        tet_faces.push_back({sorted_corners(k), static_cast<int>(t)});
     }
   std::sort(faces.begin(), faces.end());
   std::sort(tet_faces.begin(), tet_faces.end());
@@ -258,13 +266,124 @@ MaterialFaces material_faces(TetMesh& tets, const std::vector<MaterialPair>& pai
       b = end_b;
     }
   }
+  return on_face;
+}
+
+Vec3 face_centroid(const TetMesh& tets, const std::array<int, 3>& f) {
+  return (1.0 / 3.0) * (tets.points[static_cast<std::size_t>(f[0])] + tets.points[static_cast<std::size_t>(f[1])] +
+                        tets.points[static_cast<std::size_t>(f[2])]);
+}
+
+// TetGen may list a surface face that none of its tets has: the facet was split there by a
+// Steiner point a little off it (seen once on the frog's 15 tissues, 0.03 mm off), and the list
+// kept the face from before. Such faces are replaced by the tets' faces between the same two
+// materials around their corners (each contains one of those corners, as a split leaves the
+// face's edges' points on it): the faces that do separate the materials there.
+void replace_unrecovered(TetMesh& tets, const std::vector<MaterialPair>& pairs, std::vector<TetsOnFace>& on_face,
+                         MaterialFaces& result, std::size_t max_listed) {
+  std::vector<std::size_t> lost;
+  for (std::size_t n = 0; n < tets.faces.size(); ++n) {
+    const int marker = tets.face_marker.empty() ? 0 : tets.face_marker[n];
+    if (on_face[n].first < 0 && marker >= 1 && static_cast<std::size_t>(marker) <= pairs.size()) lost.push_back(n);
+  }
+  if (lost.empty() || !tets.has_region()) return;
+  std::vector<int> corners;
+  std::vector<std::array<double, 2>> lost_pairs;  // as tet attributes, ascending
+  for (const std::size_t n : lost) {
+    for (const int v : tets.faces[n]) corners.push_back(v);
+    const MaterialPair pair = pairs[static_cast<std::size_t>(tets.face_marker[n] - 1)];
+    lost_pairs.push_back({double(std::min(pair[0], pair[1])), double(std::max(pair[0], pair[1]))});
+    if (result.unrecovered.size() < max_listed) {
+      MaterialFaces::Mismatch m;
+      m.face = n;
+      m.centroid = face_centroid(tets, tets.faces[n]);
+      m.pair = pair;
+      result.unrecovered.push_back(m);
+    }
+  }
+  std::sort(corners.begin(), corners.end());
+  corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
+  const auto is_corner = [&corners](int v) { return std::binary_search(corners.begin(), corners.end(), v); };
+
+  // The tets' faces through those corners (both tets of such a face have the corner), and the
+  // faces listed there already.
+  std::vector<std::pair<std::array<int, 3>, int>> around;  // sorted corners, tet
+  for (std::size_t t = 0; t < tets.tets.size(); ++t)
+    for (int i = 0; i < 4; ++i) {
+      const std::array<int, 3> f = tet_face(tets, t, i);
+      if (is_corner(f[0]) || is_corner(f[1]) || is_corner(f[2]))
+        around.push_back({sorted_corners(f), static_cast<int>(t)});
+    }
+  std::sort(around.begin(), around.end());
+  std::vector<std::array<int, 3>> listed;
+  for (const auto& f : tets.faces)
+    if (is_corner(f[0]) || is_corner(f[1]) || is_corner(f[2])) listed.push_back(sorted_corners(f));
+  std::sort(listed.begin(), listed.end());
+
+  std::vector<char> is_lost(tets.faces.size(), 0);
+  for (const std::size_t n : lost) is_lost[n] = 1;
+  std::vector<std::array<int, 3>> faces;
+  std::vector<int> markers;
+  std::vector<TetsOnFace> on;
+  for (std::size_t n = 0; n < tets.faces.size(); ++n)
+    if (!is_lost[n]) faces.push_back(tets.faces[n]), markers.push_back(tets.face_marker[n]), on.push_back(on_face[n]);
+  for (std::size_t a = 0; a < around.size();) {
+    std::size_t b = a + 1;
+    while (b < around.size() && around[b].first == around[a].first) ++b;
+    // A face of two tets of different materials, or of one tet (the outer boundary, material 0 beyond).
+    if ((b == a + 1 || b == a + 2) && !std::binary_search(listed.begin(), listed.end(), around[a].first)) {
+      const int t1 = around[a].second, t2 = b == a + 2 ? around[a + 1].second : -1;
+      const double a1 = tets.region(static_cast<std::size_t>(t1)),
+                   a2 = t2 >= 0 ? tets.region(static_cast<std::size_t>(t2)) : 0.0;
+      const std::array<double, 2> pair = {std::min(a1, a2), std::max(a1, a2)};
+      if (a1 != a2 && std::find(lost_pairs.begin(), lost_pairs.end(), pair) != lost_pairs.end()) {
+        int marker = 0;
+        for (std::size_t k = 0; k < pairs.size() && marker == 0; ++k)
+          if (double(std::min(pairs[k][0], pairs[k][1])) == pair[0] &&
+              double(std::max(pairs[k][0], pairs[k][1])) == pair[1])
+            marker = static_cast<int>(k) + 1;
+        faces.push_back(around[a].first);
+        markers.push_back(marker);
+        on.push_back({t1, t2});
+        ++result.replacement_faces;
+      }
+    }
+    a = b;
+  }
+  result.unrecovered_faces = lost.size();
+  tets.faces = std::move(faces);
+  tets.face_marker = std::move(markers);
+  on_face = std::move(on);
+}
+
+}  // namespace
+
+MaterialFaces material_faces(TetMesh& tets, const std::vector<MaterialPair>& pairs, std::size_t max_listed) {
+  MaterialFaces result;
+  std::vector<TetsOnFace> on_face = tets_on_faces(tets);
+  replace_unrecovered(tets, pairs, on_face, result, max_listed);
+  result.faces = tets.faces.size();
   const auto attribute = [&tets](int tet) {
     return tet < 0 || !tets.has_region() ? -1.0 : tets.region(static_cast<std::size_t>(tet));
+  };
+  const auto note_mismatch = [&](std::size_t n, MaterialPair pair) {
+    ++result.mismatched_faces;
+    if (result.mismatches.size() >= max_listed) return;
+    MaterialFaces::Mismatch m;
+    m.face = n;
+    const auto& f = tets.faces[n];
+    m.centroid =
+        (1.0 / 3.0) * (tets.points[static_cast<std::size_t>(f[0])] + tets.points[static_cast<std::size_t>(f[1])] +
+                       tets.points[static_cast<std::size_t>(f[2])]);
+    m.pair = pair;
+    m.tet_attributes[0] = attribute(on_face[n].first);
+    m.tet_attributes[1] = attribute(on_face[n].second);
+    result.mismatches.push_back(m);
   };
   for (std::size_t n = 0; n < tets.faces.size(); ++n) {
     const int marker = tets.face_marker.empty() ? 0 : tets.face_marker[n];
     if (marker < 1 || static_cast<std::size_t>(marker) > pairs.size()) {
-      ++result.mismatched_faces;  // not on the surface: TetGen made it up
+      note_mismatch(n, {0, 0});  // not on the surface: TetGen made it up
       continue;
     }
     const auto [region, region2] = pairs[static_cast<std::size_t>(marker - 1)];
@@ -279,7 +398,7 @@ MaterialFaces material_faces(TetMesh& tets, const std::vector<MaterialPair>& pai
     const bool is_pair = on.second >= 0 && ((a1 == label && a2 == other) || (a1 == other && a2 == label));
     const bool is_alone = is_outer && on.first >= 0 && on.second < 0 && a1 == label;
     if (!is_pair && !is_alone) {
-      ++result.mismatched_faces;
+      note_mismatch(n, {region, region2});
       continue;
     }
     // The normal goes into the tet of `label`, towards its corner off the face.
@@ -294,6 +413,19 @@ MaterialFaces material_faces(TetMesh& tets, const std::vector<MaterialPair>& pai
       std::swap(face[1], face[2]);
   }
   return result;
+}
+
+std::string mismatch_text(const MaterialFaces::Mismatch& m) {
+  const auto side = [](double a) {
+    if (a < 0) return std::string("none");
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", a);
+    return std::string(text);
+  };
+  const std::string where = "face " + std::to_string(m.face) + " at " + position_text(m.centroid);
+  const std::string tets = "tets of " + side(m.tet_attributes[0]) + " and " + side(m.tet_attributes[1]);
+  if (m.pair[0] == 0 && m.pair[1] == 0) return where + ", on no surface face, lies on " + tets;
+  return where + " between labels " + std::to_string(m.pair[0]) + "|" + std::to_string(m.pair[1]) + " lies on " + tets;
 }
 
 }  // namespace core

@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "libcore/geometry/vec3.h"
 #include "libcore/surface/material_check.h"
 #include "libcore/surface/surface_mesh.h"
 #include "libcore/tetmesh/plc.h"
@@ -65,13 +66,30 @@ struct MaterialFaces {
   //! their pair (one tet of its material on the outer boundary, two across an
   //! interface); their orientation is left as TetGen made it.
   std::size_t mismatched_faces = 0;
+  //! The first mismatched faces (up to material_faces' max_listed): where, the
+  //! pair the surface gave them, and the attributes of the tets found on them.
+  struct Mismatch {
+    std::size_t face = 0;
+    Vec3 centroid{};
+    MaterialPair pair{};                  //!< {0, 0} when TetGen made the face up (no surface marker)
+    double tet_attributes[2] = {-1, -1};  //!< -1: no tet on that side
+  };
+  std::vector<Mismatch> mismatches;
+  //! Surface faces TetGen listed but none of its tets has (a Steiner point split the facet a
+  //! little off it), replaced by the tets' faces between the same materials around them.
+  std::size_t unrecovered_faces = 0, replacement_faces = 0;
+  std::vector<Mismatch> unrecovered;  //!< the first of them (tet_attributes -1)
 };
 
 //! \brief Makes `tets`' faces what vol2tet writes: marker = the larger label of
 //!   the two sides (the label on the outer boundary), the normal into the tet of
 //!   that label; and checks that the tets on each face are those of its pair.
+//!   Faces on no tet are replaced first (MaterialFaces::unrecovered_faces).
 //! \pre `tets` is TetGen's mesh of material_plc(...) with regions, faces with
 //!   its facet markers; `pairs` is that PLC's
-MaterialFaces material_faces(TetMesh& tets, const std::vector<MaterialPair>& pairs);
+MaterialFaces material_faces(TetMesh& tets, const std::vector<MaterialPair>& pairs, std::size_t max_listed = 10);
+
+//! "face 12 at (1, 2, 3) between labels 2|0 lies on tets of 2 and 3"; one line per mismatch.
+std::string mismatch_text(const MaterialFaces::Mismatch& m);
 
 }  // namespace core

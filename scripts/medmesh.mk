@@ -70,6 +70,10 @@ THREADS ?= 0
 # row per tissue (scripts/multi_report.py: names from MULTI_NAMES "2=brain,14=spleen", the
 # single-tissue chain's Hausdorff beside it from MULTI_SINGLE/TISSUE/hausdorff.json).
 MULTI ?= off
+# MULTI=on: surfsmooth brings each material to its voxel volume (--volumes with vol2surf's report:
+# one normal offset per material, interfaces shared), as marching cubes loses volume on thin parts
+# (a one-voxel vessel about 6%); off keeps the smoothed volumes. Needs SMOOTH=on.
+MULTI_VOLUMES ?= on
 MULTI_LABELS ?=
 MULTI_NAMES ?=
 MULTI_SINGLE ?=
@@ -142,7 +146,7 @@ endif
 
 %/smooth.ply: %/$(medmesh_decimated).ply
 	@echo "medmesh: surfsmooth $(call medmesh_tissue,$*)" >&2
-	@$(call medmesh_run,surfsmooth,$*,"$(medmesh_bin)surfsmooth" "$<" --method $(SMOOTH_METHOD) --iterations $(SMOOTH_ITERATIONS) --lambda $(SMOOTH_LAMBDA) --feature-angle $(FEATURE_ANGLE) $(SMOOTH_ARGS) --threads $(THREADS) -o "$@" --json)
+	@$(call medmesh_run,surfsmooth,$*,"$(medmesh_bin)surfsmooth" "$<" --method $(SMOOTH_METHOD) --iterations $(SMOOTH_ITERATIONS) --lambda $(SMOOTH_LAMBDA) --feature-angle $(FEATURE_ANGLE) $(if $(and $(call medmesh_on,$(MULTI)),$(call medmesh_on,$(MULTI_VOLUMES))),--volumes "$*/vol2surf.json") $(SMOOTH_ARGS) --threads $(THREADS) -o "$@" --json)
 
 # The mesh and the boundary surface it has (mesh.surf.ply: the surface the mesher was given, or
 # the one vol2tet made).

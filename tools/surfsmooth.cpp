@@ -2,8 +2,11 @@
 // non-shrinking Taubin, HC and windowed-sinc smoothers).
 
 #include <chrono>
+#include <cmath>
 #include <ctime>
+#include <fstream>
 #include <future>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -15,6 +18,7 @@
 #include "libcore/surface/intersection_guard.h"
 #include "libcore/surface/material_check.h"
 #include "libcore/surface/smooth.h"
+#include "libcore/surface/smooth_volumes.h"
 
 namespace {
 
@@ -52,10 +56,50 @@ core::cli::Spec spec() {
       .flag("boundary-smoothing", "let boundary vertices slide along the boundary (default: fixed)")
       .option("max-displacement", 0.0, "mm a vertex may move from its input position (0 = unbounded)",
               core::cli::at_least(0.0))
+      .option("volumes", "",
+              "multi-material: vol2surf's --json report of the surface's labels; after smoothing, each material "
+              "is brought to its voxel volume there by one normal offset per material, interfaces kept shared")
       .flag("ascii", "write ASCII PLY or VTK instead of binary")
       .example("surfsmooth spleen.ply -o spleen_smooth.ply")
       .example("surfsmooth skull.ply --method taubin --iterations 50 -o skull_smooth.ply")
-      .example("surfsmooth brain.ply --method sinc --pass-band 0.05 --max-displacement 0.5 -o brain_smooth.ply");
+      .example("surfsmooth brain.ply --method sinc --pass-band 0.05 --max-displacement 0.5 -o brain_smooth.ply")
+      .example("surfsmooth tissues.ply --volumes tissues.vol2surf.json -o tissues_smooth.ply");
+}
+
+// Each label's voxel volume from vol2surf's report (its "materials").
+std::map<std::int32_t, double> voxel_volumes(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw core::InputError("cannot open the volumes report", {path});
+  nlohmann::json report;
+  try {
+    report = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw core::InputError(std::string("not a JSON report: ") + e.what(), {path});
+  }
+  if (!report.is_object() || !report.contains("materials") || !report["materials"].is_array())
+    throw core::InputError("no \"materials\" list: not a report of vol2surf --all-labels --json", {path});
+  std::map<std::int32_t, double> volumes;
+  for (const auto& m : report["materials"]) {
+    if (!m.is_object() || !m.contains("label") || !m["label"].is_number_integer() || !m.contains("voxel_volume") ||
+        !m["voxel_volume"].is_number())
+      throw core::InputError("a material without an integer \"label\" and a \"voxel_volume\": " + m.dump(), {path});
+    const double volume = m["voxel_volume"].get<double>();
+    if (!(volume > 0))
+      throw core::InputError("label " + std::to_string(m["label"].get<long long>()) + " has voxel volume " +
+                                 m["voxel_volume"].dump() + ", not a positive number",
+                             {path});
+    volumes[m["label"].get<std::int32_t>()] = volume;
+  }
+  return volumes;
+}
+
+double mean_edge_length(const core::SurfaceMesh& mesh) {
+  double sum = 0;
+  for (const auto& t : mesh.triangles)
+    for (int i = 0; i < 3; ++i)
+      sum += norm(mesh.points[static_cast<std::size_t>(t[static_cast<std::size_t>(i)])] -
+                  mesh.points[static_cast<std::size_t>(t[static_cast<std::size_t>((i + 1) % 3)])]);
+  return mesh.triangles.empty() ? 0 : sum / (3.0 * static_cast<double>(mesh.triangles.size()));
 }
 
 // Options that mean something for one method only: giving them to another is a mistake worth an error.
@@ -83,6 +127,32 @@ void check_method_options(const core::cli::Args& args, core::SmoothMethod method
   if (args.given("mu") && args.given("pass-band")) throw core::UsageError("give --mu or --pass-band, not both");
 }
 
+// Per material: its volume before, the target, after the offsets and at the end (after the
+// intersection guard, which may put vertices back), and its offset.
+nlohmann::json restored_report(const core::VolumeRestoreResult& r, const core::MaterialCheck& final_check) {
+  nlohmann::json materials = nlohmann::json::array();
+  std::string missed;
+  for (const auto& m : r.materials) {
+    const core::MaterialSummary* now = final_check.find(m.label);
+    const double final_volume = now ? now->volume : 0.0;
+    materials.push_back({{"label", m.label},
+                         {"volume_before", m.before},
+                         {"target", m.target},
+                         {"volume_offset", m.after},
+                         {"volume_after", final_volume},
+                         {"offset", m.offset},
+                         {"error_percent", 100.0 * (final_volume / m.target - 1)}});
+    if (std::abs(final_volume / m.target - 1) > 1e-3)
+      missed += (missed.empty() ? "" : ", ") + std::to_string(m.label) + " (" +
+                core::cli::format_number(100.0 * (final_volume / m.target - 1), 3) + "%)";
+  }
+  if (!missed.empty())
+    core::log::warn("volumes restored but for labels " + missed +
+                    (r.is_capped ? ": an offset reached half the mean edge length" : ": intersections were undone"));
+  return {
+      {"steps", r.steps}, {"max_displacement", r.max_displacement}, {"capped", r.is_capped}, {"materials", materials}};
+}
+
 void run(const core::cli::Args& args, core::cli::Report& report) {
   const core::SmoothMethod method = core::smooth_method_from_string(args.get<std::string>("method"));
   check_method_options(args, method);
@@ -108,6 +178,12 @@ void run(const core::cli::Args& args, core::cli::Report& report) {
   const std::string& input = args.input();
   core::SurfaceMesh mesh = formats::read_surface(input);
   if (mesh.triangles.empty()) throw core::InputError("surface has no triangles", {input == "-" ? "stdin" : input});
+  std::optional<std::map<std::int32_t, double>> target_volumes;
+  if (args.given("volumes")) {
+    if (!core::is_multi_material(mesh))
+      throw core::UsageError("--volumes applies to a multi-material surface (vol2surf --all-labels) only");
+    target_volumes = voxel_volumes(args.get<std::string>("volumes"));
+  }
 
   // Wall and processor time of the smoothing alone (CPU time, of all threads, says more than wall time
   // when other work shares the cores).
@@ -127,6 +203,11 @@ void run(const core::cli::Args& args, core::cli::Report& report) {
                              [&unsmoothed] { return core::intersecting_face_pairs(unsmoothed, 1); });
   }
   const core::SmoothResult result = core::smooth(mesh, params, args.progress("smoothing"));
+  // The offsets stay below half an edge: beyond, faces would fold over their neighbours.
+  std::optional<core::VolumeRestoreResult> restored;
+  if (target_volumes)
+    restored = core::restore_material_volumes(mesh, *target_volumes, 0.5 * mean_edge_length(mesh),
+                                              materials_before->is_junction_corner);
   std::optional<core::IntersectionGuard> guard;
   if (materials_before) guard = core::restore_intersecting(mesh, points_before, input_pairs.get(), params.threads);
   const double cpu_seconds = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
@@ -186,8 +267,10 @@ void run(const core::cli::Args& args, core::cli::Report& report) {
              nlohmann::json{
                  {"max", result.max_displacement}, {"mean", result.mean_displacement}, {"clamped", result.clamped}});
   if (materials_before) {
-    report.add("materials", core::material_changes(*materials_before, core::check_materials(mesh)));
+    const core::MaterialCheck materials_after = core::check_materials(mesh);
+    report.add("materials", core::material_changes(*materials_before, materials_after));
     report.add("intersections", core::to_json(*guard));
+    if (restored) report.add("volumes_restored", restored_report(*restored, materials_after));
   }
   report.add("seconds_smoothing", smoothing.count());
   report.add("cpu_seconds_smoothing", cpu_seconds);

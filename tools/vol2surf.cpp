@@ -161,9 +161,17 @@ void run_multi(const core::cli::Args& args, core::cli::Report& report) {
   nlohmann::json materials = nlohmann::json::array();
   using core::cli::format_number;
   std::string table;
+  // Each material's volume as its voxels give it: what surfsmooth --volumes restores.
+  const auto& spacing = volume.geometry().spacing;
+  const double voxel = spacing[0] * spacing[1] * spacing[2];
+  const auto counts = volume.label_counts();
   for (const core::MaterialSummary& m : check.materials) {
-    materials.push_back(
-        {{"label", m.label}, {"triangles", m.triangles}, {"pieces", m.pieces}, {"enclosed_volume", m.volume}});
+    const auto count = counts.find(m.label);
+    materials.push_back({{"label", m.label},
+                         {"triangles", m.triangles},
+                         {"pieces", m.pieces},
+                         {"enclosed_volume", m.volume},
+                         {"voxel_volume", count == counts.end() ? 0.0 : voxel * static_cast<double>(count->second)}});
     table += "  " + std::to_string(m.label) + ": " + std::to_string(m.triangles) + " triangles, " +
              std::to_string(m.pieces) + " pieces, " + format_number(m.volume, 8) + " mm^3\n";
   }

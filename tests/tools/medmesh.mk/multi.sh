@@ -2,7 +2,7 @@
 # whole surface chain (vol2surf --labels, surfdecimate, surfsmooth, surf2tet --regions), every
 # interface face between the tets of its two labels, and table.md/report.json with a row per
 # tissue: tet volume against voxel volume, the Hausdorff distance of its region's boundary to its
-# own marching-cubes surface.
+# own marching-cubes surface; each tissue's tets hold its voxels' volume.
 . "$(dirname "$0")/../lib.sh"
 "$PY" "$MEDMESH_SOURCE_DIR/tests/tools/multi_volumes.py" boxes boxes.mha >/dev/null
 dcm2vol boxes.mha --labels -o boxes.vdb -q
@@ -12,7 +12,9 @@ make -s -f "$MEDMESH_SOURCE_DIR/scripts/medmesh.mk" MEDMESH_BIN="$MEDMESH_BIN" V
 for f in mc.ply dec.ply smooth.ply mesh.node mesh.ele mesh.face mesh.vtk table.md; do [ -s out/boxes/$f ] || fail "no $f"; done
 [ "$(json out/boxes/report.json "[r['tissue'] for r in j['tissues']]")" = "['left', 'right', 'back']" ] || fail "rows: $(cat out/boxes/report.json)"
 [ "$(json out/boxes/report.json "j['mismatched_faces'] == 0 and j['interface_faces'] > 0")" = True ] || fail "interfaces"
-[ "$(json out/boxes/report.json "all(abs(r['volume_error_percent']) < 2 and r['hausdorff_max'] < 1 and r['region_shells'] == r['surface_sheets'] for r in j['tissues'])")" = True ] ||
+# surfsmooth brought each material to its voxel volume (MULTI_VOLUMES=on, the default), and TetGen
+# keeps the surface's volume.
+[ "$(json out/boxes/report.json "all(abs(r['volume_error_percent']) < 0.05 and r['hausdorff_max'] < 1 and r['region_shells'] == r['surface_sheets'] for r in j['tissues'])")" = True ] ||
   fail "per-tissue figures: $(cat out/boxes/table.md)"
 [ "$(json out/boxes/report.json "sorted(j['steps'])")" = "['surf2tet', 'surfdecimate', 'surfsmooth', 'tetquality', 'vol2surf']" ] || fail "steps"
 grep -q '^| left | 1 |' out/boxes/table.md || fail "table: $(cat out/boxes/table.md)"

@@ -29,6 +29,11 @@ constexpr double kMinGain = 1e-6;
 constexpr int kMaxRing = 10;
 // The shape smoothing's flips work on tets whose quality is below this (degrees).
 constexpr double kShapeFlipBelow = 45;
+// The quality of a tet that is inverted or flat, and of a refused position: below that of every
+// positive tet, which is at least target + max_target - 180 >= -180 degrees. With an asymmetric
+// range a positive cap's quality is below zero, so any value above -180 (-1 was used) made an
+// inverted tet look better than a cap, and changes leaving one were taken.
+constexpr double kRefused = -1000;
 
 // Faces of a positive tet (a, b, c, d) by opposite vertex, turning so that their normal leaves the tet.
 constexpr int kFace[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
@@ -148,22 +153,21 @@ class Improver {
   };
 
   // The tet's distance from the wanted range of dihedral angles, as an angle (see
-  // SliverRemovalOptions::max_target); -1 when it is inverted or flat.
+  // SliverRemovalOptions::max_target); kRefused when it is inverted or flat.
   double quality(const std::array<int, 4>& t, int moved = -1, const Vec3& at = {}) const {
     Vec3 p[4];
     for (int i = 0; i < 4; ++i)
       p[i] = t[static_cast<std::size_t>(i)] == moved
                  ? at
                  : points_[static_cast<std::size_t>(t[static_cast<std::size_t>(i)])];
-    if (!has_max_target_) return min_dihedral_angle(p[0], p[1], p[2], p[3]);
-    if (is_symmetric_) {
-      // min(smallest angle, 180 - largest) = acos of the largest |cosine|: one acos.
-      double largest = 0, smallest = 0;
-      if (!dihedral_cosines(p[0], p[1], p[2], p[3], largest, smallest)) return -1;
-      return std::acos(std::min(std::max(largest, -smallest), 1.0)) * kDegrees;
-    }
-    const DihedralRange r = dihedral_range(p[0], p[1], p[2], p[3]);
-    return r.min < 0 ? -1 : std::min(r.min, options_.target + options_.max_target - r.max);
+    double largest = 0, smallest = 0;
+    if (!dihedral_cosines(p[0], p[1], p[2], p[3], largest, smallest)) return kRefused;
+    if (!has_max_target_) return std::acos(std::min(largest, 1.0)) * kDegrees;
+    // min(smallest angle, 180 - largest) = acos of the largest |cosine|: one acos.
+    if (is_symmetric_) return std::acos(std::min(std::max(largest, -smallest), 1.0)) * kDegrees;
+    const double min_angle = std::acos(std::min(largest, 1.0)) * kDegrees;
+    const double max_angle = std::acos(std::max(smallest, -1.0)) * kDegrees;
+    return std::min(min_angle, options_.target + options_.max_target - max_angle);
   }
 
   static bool has(const std::array<int, 4>& t, int v) { return t[0] == v || t[1] == v || t[2] == v || t[3] == v; }
@@ -883,8 +887,8 @@ class Improver {
 
   // --- vertex smoothing ---
 
-  // The smallest angle around v with v at x; -1 when a tet would invert, or when a sliding vertex's
-  // triangles would get too thin or turn.
+  // The smallest quality around v with v at x; kRefused when a tet would invert, or when a sliding
+  // vertex's triangles would get too thin or turn.
   // Stops early, with a value at most `bound`, once a tet is at most `bound`: the callers only want
   // to know whether a position beats it (most trial positions fail at the first tets).
   double star_quality(int v, const Vec3& x, double bound = -kInfinity) const {
@@ -893,13 +897,13 @@ class Improver {
       smallest = std::min(smallest, quality(tets_[static_cast<std::size_t>(t)], v, x));
       if (smallest <= bound) return smallest;
     }
-    if (smallest <= 0 || kind_[static_cast<std::size_t>(v)] != Kind::sliding) return smallest;
+    if (smallest <= kRefused || kind_[static_cast<std::size_t>(v)] != Kind::sliding) return smallest;
     for (const int f : vertex_faces_[static_cast<std::size_t>(v)]) {
       const std::array<Vec3, 3> p = face_corners(f, v, x);
-      if (smallest_triangle_angle(p[0], p[1], p[2]) < facet_floor_[static_cast<std::size_t>(v)]) return -1;
+      if (smallest_triangle_angle(p[0], p[1], p[2]) < facet_floor_[static_cast<std::size_t>(v)]) return kRefused;
       // Far turns of the surface would show in the boundary's normals: 45 degrees at most.
       if (dot(unit(cross(p[1] - p[0], p[2] - p[0])), face_normal_[static_cast<std::size_t>(f)]) < std::sqrt(0.5))
-        return -1;
+        return kRefused;
     }
     if (options_.max_vertex_drift > 0) {
       // The vertex's old place is on the surface: its new triangles must still pass near it, or a
@@ -911,7 +915,7 @@ class Improver {
         const std::array<Vec3, 3> p = face_corners(f, v, x);
         nearest = std::min(nearest, squared_norm(closest_point_on_triangle(old, p[0], p[1], p[2]) - old));
       }
-      if (nearest > options_.max_vertex_drift * options_.max_vertex_drift) return -1;
+      if (nearest > options_.max_vertex_drift * options_.max_vertex_drift) return kRefused;
     }
     return smallest;
   }
@@ -968,7 +972,7 @@ class Improver {
         if (w != v) shortest = std::min(shortest, norm(points_[static_cast<std::size_t>(w)] - x));
     if (!(shortest > 0) || shortest == kInfinity) return false;
     double current = star_quality(v, x);
-    if (current <= 0) return false;
+    if (current <= kRefused) return false;
     const double h = 1e-5 * shortest;
     bool is_moved = false;
     for (int iteration = 0; iteration < 30; ++iteration) {

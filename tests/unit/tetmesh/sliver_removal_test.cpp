@@ -59,8 +59,9 @@ double reference_min_dihedral(const Vec3& a, const Vec3& b, const Vec3& c, const
 std::pair<double, double> angle_range(const std::vector<Vec3>& p, const Tets& tets) {
   double smallest = 180, largest = 0;
   for (const auto& t : tets) {
-    const auto [lo, hi] = reference_dihedral_range(p[static_cast<std::size_t>(t[0])], p[static_cast<std::size_t>(t[1])],
-                                                   p[static_cast<std::size_t>(t[2])], p[static_cast<std::size_t>(t[3])]);
+    const auto [lo, hi] =
+        reference_dihedral_range(p[static_cast<std::size_t>(t[0])], p[static_cast<std::size_t>(t[1])],
+                                 p[static_cast<std::size_t>(t[2])], p[static_cast<std::size_t>(t[3])]);
     smallest = std::min(smallest, lo);
     largest = std::max(largest, hi);
   }
@@ -70,7 +71,8 @@ std::pair<double, double> angle_range(const std::vector<Vec3>& p, const Tets& te
 double volume(const std::vector<Vec3>& p, const std::array<int, 4>& t) {
   const Vec3 a = p[static_cast<std::size_t>(t[0])];
   return dot(cross(p[static_cast<std::size_t>(t[1])] - a, p[static_cast<std::size_t>(t[2])] - a),
-             p[static_cast<std::size_t>(t[3])] - a) / 6;
+             p[static_cast<std::size_t>(t[3])] - a) /
+         6;
 }
 
 double total_volume(const std::vector<Vec3>& p, const Tets& tets) {
@@ -82,8 +84,9 @@ double total_volume(const std::vector<Vec3>& p, const Tets& tets) {
 double smallest_angle(const std::vector<Vec3>& p, const Tets& tets) {
   double smallest = 180;
   for (const auto& t : tets)
-    smallest = std::min(smallest, reference_min_dihedral(p[static_cast<std::size_t>(t[0])], p[static_cast<std::size_t>(t[1])],
-                                                         p[static_cast<std::size_t>(t[2])], p[static_cast<std::size_t>(t[3])]));
+    smallest = std::min(smallest,
+                        reference_min_dihedral(p[static_cast<std::size_t>(t[0])], p[static_cast<std::size_t>(t[1])],
+                                               p[static_cast<std::size_t>(t[2])], p[static_cast<std::size_t>(t[3])]));
   return smallest;
 }
 
@@ -127,13 +130,14 @@ TEST(MinDihedralAngle, ExactValues) {
   EXPECT_NEAR(core::min_dihedral_angle(r[0], r[1], r[3], r[2]), regular, 1e-9);
   EXPECT_EQ(core::min_dihedral_angle(r[0], r[1], r[2], r[3]), -1);  // inverted
   // The right-corner tet: 90 degrees at the axes, acos(1/sqrt(3)) = 54.7356 at the slanted face.
-  EXPECT_NEAR(core::min_dihedral_angle({0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}), std::acos(1 / std::sqrt(3.0)) * 180 / kPi,
-              1e-9);
+  EXPECT_NEAR(core::min_dihedral_angle({0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}),
+              std::acos(1 / std::sqrt(3.0)) * 180 / kPi, 1e-9);
   EXPECT_EQ(core::min_dihedral_angle({0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}), -1);  // flat
   // A sliver: four points near a square, against the reference construction.
   const Vec3 s[4] = {{0, 0, 0}, {1, 0, 0.05}, {1, 1, 0}, {0, 1, 0.05}};
   const double expected = reference_min_dihedral(s[0], s[1], s[2], s[3]);
-  const double got = std::max(core::min_dihedral_angle(s[0], s[1], s[2], s[3]), core::min_dihedral_angle(s[0], s[1], s[3], s[2]));
+  const double got =
+      std::max(core::min_dihedral_angle(s[0], s[1], s[2], s[3]), core::min_dihedral_angle(s[0], s[1], s[3], s[2]));
   EXPECT_NEAR(got, expected, 1e-9);
   EXPECT_LT(got, 10);
 }
@@ -368,10 +372,13 @@ TEST(SliverRemoval, TetgenSphereInvariants) {
     EXPECT_TRUE(faces.count(key)) << "a reported face that no single tet has";
     EXPECT_EQ(f.inner, 1);
     EXPECT_EQ(f.outer, 0);
-    const Vec3 a = m.points[static_cast<std::size_t>(f.corners[0])], b = m.points[static_cast<std::size_t>(f.corners[1])],
+    const Vec3 a = m.points[static_cast<std::size_t>(f.corners[0])],
+               b = m.points[static_cast<std::size_t>(f.corners[1])],
                c = m.points[static_cast<std::size_t>(f.corners[2])];
     enclosed += dot(a, cross(b, c)) / 6;
-    for (int i = 0; i < 3; ++i) ++edge_uses[std::minmax(f.corners[static_cast<std::size_t>(i)], f.corners[static_cast<std::size_t>((i + 1) % 3)])];
+    for (int i = 0; i < 3; ++i)
+      ++edge_uses[std::minmax(f.corners[static_cast<std::size_t>(i)],
+                              f.corners[static_cast<std::size_t>((i + 1) % 3)])];
   }
   for (const auto& [edge, n] : edge_uses) EXPECT_EQ(n, 2);
   EXPECT_NEAR(enclosed, total_volume(m.points, m.tets), 1e-9 * volume_before);  // outward, and closed
@@ -409,11 +416,33 @@ TEST(SliverRemoval, TetgenSphereBothEnds) {
   EXPECT_NEAR(stats.max_after, max_after, 1e-6);
   EXPECT_NEAR(stats.max_before, max_before, 1e-6);
   EXPECT_LT(stats.below_after, stats.below_before / 4);
-  const double margin_before = std::min(min_before, 180 - max_before), margin_after = std::min(min_after, 180 - max_after);
+  const double margin_before = std::min(min_before, 180 - max_before),
+               margin_after = std::min(min_after, 180 - max_after);
   EXPECT_GE(margin_after, margin_before);
   EXPECT_LT(max_after, max_before - 10);
   for (const auto& t : m.tets) ASSERT_GT(volume(m.points, t), 0);
   expect_every_point_used(m.points, m.tets);
+}
+
+// An asymmetric range (15 + 150 < 180) gives a cap whose largest angle is above 166 degrees a
+// quality below -1, the value an inverted tet once had, so that a change leaving an inverted tet
+// looked like a gain. Here: a cap t (apex a 0.02 above the triangle p r1 r2) on a tet u whose apex
+// b lies below, so far out that the line a b misses the triangle: the 2-3 flip of their face
+// would make three tets around a b, one of them inverted, and must not be taken.
+TEST(SliverRemoval, AsymmetricRangeNeverInvertsATet) {
+  const std::vector<Vec3> points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0.3, 0.3, 0.02}, {10, 10, -0.5}};
+  Tets tets = {positive(points, {0, 1, 2, 3}), positive(points, {0, 1, 2, 4})};
+  ASSERT_GT(reference_dihedral_range(points[0], points[1], points[2], points[3]).second, 170);
+  std::vector<Vec3> moved = points;
+  std::vector<int> subdomain(2, 1);
+  core::SliverRemovalOptions options;
+  options.target = 15;
+  options.max_target = 150;
+  const core::SliverRemovalStats stats = core::remove_slivers(moved, tets, subdomain, options);
+  EXPECT_EQ(stats.face_flips, 0u);
+  ASSERT_EQ(tets.size(), 2u);
+  for (const auto& t : tets) EXPECT_GT(volume(moved, t), 0);
+  EXPECT_GT(stats.min_after, 0);
 }
 
 // Shape smoothing raises the mean radius ratio and lowers no tet below the target.

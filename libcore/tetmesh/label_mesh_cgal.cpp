@@ -6,6 +6,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Labeled_mesh_domain_3.h>
 #include <CGAL/Mesh_3/Dump_c3t3.h>
+#include <CGAL/Mesh_3/Mesher_3.h>
 #include <CGAL/Mesh_complex_3_in_triangulation_3.h>
 #include <CGAL/Mesh_criteria_3.h>
 #include <CGAL/Mesh_triangulation_3.h>
@@ -18,9 +19,11 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <limits>
 #include <map>
 #include <random>
 #include <unordered_map>
+#include <unordered_set>
 
 #include "libcore/errors.h"
 #include "libcore/surface/closest_point.h"
@@ -181,71 +184,218 @@ void insert_initial_points(C3t3& c3t3, const Domain& domain, const std::vector<C
 
 // The voxel check (CgalCriteria::probe_rounds): every pair of 6-neighbour voxels of different
 // subdomains whose centres do not both lie in cells of their own subdomains gets a surface point
-// where the segment between the centres crosses the domain's boundary. Returns how many were
-// inserted. Voxel centres are located in block order, each from the cell of the one before, so
-// the walks are short; each centre is located once.
-std::size_t insert_probe_points(C3t3& c3t3, const Domain& domain, const LabelBlock& block, double min_spacing,
-                                double tolerance) {
-  Triangulation& tr = c3t3.triangulation();
-  if (tr.dimension() != 3) return 0;
-  const auto cwp = tr.geom_traits().construct_weighted_point_3_object();
-  const auto intersection = domain.construct_intersection_object();
-  const std::size_t nx = static_cast<std::size_t>(block.size[0]), ny = static_cast<std::size_t>(block.size[1]),
-                    nz = static_cast<std::size_t>(block.size[2]);
-  const std::size_t sy = nx, sz = nx * ny;
-  auto centre = [&](std::size_t n) {
-    return Point(static_cast<double>(n % sy) * block.spacing[0], static_cast<double>((n / sy) % ny) * block.spacing[1],
-                 static_cast<double>(n / sz) * block.spacing[2]);
-  };
-  std::vector<std::int16_t> meshed(block.subdomain.size(), -1);  // subdomain of the cell at the centre
-  Triangulation::Cell_handle hint;
-  auto meshed_at = [&](std::size_t n) {
-    if (meshed[n] < 0) {
-      hint = tr.locate(cwp(centre(n)), hint);
-      meshed[n] = static_cast<std::int16_t>(c3t3.is_in_complex(hint) ? c3t3.subdomain_index(hint) : 0);
+// where the segment between the centres crosses the domain's boundary, unless the surface mesh
+// passes within `tolerance` of that point. Voxel centres are located in block order, each from the
+// cell of the one before, so the walks are short. A round after the first tests only the voxels in
+// cells made since the one before: the refinement only inserts points, so every other cell, and
+// the subdomain it gives its voxel centres, is as it was.
+class VoxelCheck {
+ public:
+  VoxelCheck(C3t3& c3t3, const Domain& domain, const LabelBlock& block, double tolerance)
+      : c3t3_(c3t3),
+        domain_(domain),
+        block_(block),
+        tolerance_(tolerance),
+        meshed_(block.subdomain.size(), -1),
+        is_changed_(block.subdomain.size(), 1) {}
+
+  // One round: insert(point, index) for each point found; returns how many it accepted.
+  template <typename Insert>
+  std::size_t round(Insert insert) {
+    Triangulation& tr = c3t3_.triangulation();
+    if (tr.dimension() != 3) return 0;
+    if (has_run_) forget_changed_cells();
+    has_run_ = true;
+    stamp_ = newest_cell_stamp();
+    const std::vector<std::pair<std::size_t, std::size_t>> lost = lost_pairs();
+    std::fill(is_changed_.begin(), is_changed_.end(), 0);
+    const auto intersection = domain_.construct_intersection_object();
+    std::size_t inserted = 0;
+    Triangulation::Cell_handle hint;
+    for (const auto& [n, m] : lost) {
+      const auto hit = intersection(Kernel::Segment_3(centre(n), centre(m)));
+      if (std::get<2>(hit) == 0) continue;
+      const Point& p = std::get<0>(hit);
+      // A centre on the wrong side of a surface that passes close by is the staircase of the
+      // voxels, which the facet distance criterion already bounds; a point there would only refine.
+      if (is_near_surface(p, hint)) continue;
+      if (!insert(p, std::get<1>(hit))) continue;
+      ++inserted;
+      hint = Triangulation::Cell_handle();  // the insertion may have removed it
     }
-    return meshed[n];
-  };
-  std::vector<std::pair<std::size_t, std::size_t>> lost;
-  for (std::size_t n = 0; n < block.subdomain.size(); ++n) {
-    const std::size_t i = n % sy, j = (n / sy) % ny, k = n / sz;
-    const std::uint8_t v = block.subdomain[n];
-    for (int axis = 0; axis < 3; ++axis) {
-      const bool is_inside = axis == 0 ? i + 1 < nx : axis == 1 ? j + 1 < ny : k + 1 < nz;
-      const std::size_t m = n + (axis == 0 ? 1 : axis == 1 ? sy : sz);
-      if (!is_inside || block.subdomain[m] == v) continue;
-      if (meshed_at(n) != v || meshed_at(m) != block.subdomain[m]) lost.emplace_back(n, m);
+    return inserted;
+  }
+
+ private:
+  Point centre(std::size_t n) const {
+    const std::size_t nx = static_cast<std::size_t>(block_.size[0]), ny = static_cast<std::size_t>(block_.size[1]);
+    return Point(static_cast<double>(n % nx) * block_.spacing[0],
+                 static_cast<double>((n / nx) % ny) * block_.spacing[1],
+                 static_cast<double>(n / (nx * ny)) * block_.spacing[2]);
+  }
+
+  // The pairs of neighbours of different subdomains, one of them changed, whose centres are not
+  // both in cells of their own subdomains.
+  std::vector<std::pair<std::size_t, std::size_t>> lost_pairs() {
+    Triangulation& tr = c3t3_.triangulation();
+    const auto cwp = tr.geom_traits().construct_weighted_point_3_object();
+    const std::size_t nx = static_cast<std::size_t>(block_.size[0]), ny = static_cast<std::size_t>(block_.size[1]),
+                      nz = static_cast<std::size_t>(block_.size[2]);
+    const std::size_t sy = nx, sz = nx * ny;
+    Triangulation::Cell_handle hint;
+    auto meshed_at = [&](std::size_t n) {
+      if (meshed_[n] < 0) {
+        hint = tr.locate(cwp(centre(n)), hint);
+        meshed_[n] = static_cast<std::int16_t>(c3t3_.is_in_complex(hint) ? c3t3_.subdomain_index(hint) : 0);
+      }
+      return meshed_[n];
+    };
+    std::vector<std::pair<std::size_t, std::size_t>> lost;
+    for (std::size_t n = 0; n < block_.subdomain.size(); ++n) {
+      const std::size_t i = n % sy, j = (n / sy) % ny, k = n / sz;
+      const std::uint8_t v = block_.subdomain[n];
+      for (int axis = 0; axis < 3; ++axis) {
+        const bool is_inside = axis == 0 ? i + 1 < nx : axis == 1 ? j + 1 < ny : k + 1 < nz;
+        const std::size_t m = n + (axis == 0 ? 1 : axis == 1 ? sy : sz);
+        if (!is_inside || block_.subdomain[m] == v || !(is_changed_[n] || is_changed_[m])) continue;
+        if (meshed_at(n) != v || meshed_at(m) != block_.subdomain[m]) lost.emplace_back(n, m);
+      }
+    }
+    return lost;
+  }
+
+  std::size_t newest_cell_stamp() const {
+    std::size_t newest = 0;
+    for (auto c = c3t3_.triangulation().all_cells_begin(); c != c3t3_.triangulation().all_cells_end(); ++c)
+      newest = std::max(newest, c->time_stamp());
+    return newest;
+  }
+
+  // The voxels in the bounding boxes of the cells made since the last round are located again.
+  void forget_changed_cells() {
+    const Triangulation& tr = c3t3_.triangulation();
+    const auto cp = tr.geom_traits().construct_point_3_object();
+    for (auto c = tr.finite_cells_begin(); c != tr.finite_cells_end(); ++c) {
+      if (c->time_stamp() <= stamp_) continue;
+      std::array<int, 3> lo, hi;
+      for (std::size_t a = 0; a < 3; ++a) {
+        double low = std::numeric_limits<double>::infinity(), high = -low;
+        for (int corner = 0; corner < 4; ++corner) {
+          const double x = CGAL::to_double(cp(tr.point(c, corner))[static_cast<int>(a)]);
+          low = std::min(low, x), high = std::max(high, x);
+        }
+        lo[a] = std::max(0, static_cast<int>(std::ceil(low / block_.spacing[a])));
+        hi[a] = std::min(block_.size[a] - 1, static_cast<int>(std::floor(high / block_.spacing[a])));
+      }
+      for (int k = lo[2]; k <= hi[2]; ++k)
+        for (int j = lo[1]; j <= hi[1]; ++j)
+          for (int i = lo[0]; i <= hi[0]; ++i) {
+            const std::size_t n = voxel_offset(block_, i, j, k);
+            is_changed_[n] = 1;
+            meshed_[n] = -1;
+          }
     }
   }
-  if (lost.empty()) return 0;
-  // Of those, the ones whose crossing point is farther than `tolerance` from the surface mesh: a
-  // centre on the wrong side of a surface that passes close by is the staircase of the voxels,
-  // which the facet distance criterion already bounds; a point there would only refine.
-  SurfaceMesh surface;
-  const auto cp = tr.geom_traits().construct_point_3_object();
-  for (auto f = c3t3.facets_in_complex_begin(); f != c3t3.facets_in_complex_end(); ++f) {
-    const int first = static_cast<int>(surface.points.size());
-    for (int corner = 1; corner <= 3; ++corner) {
-      const Point p = cp(tr.point(f->first->vertex((f->second + corner) & 3)));
-      surface.points.push_back({CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())});
+
+  // Whether a facet of the complex lies within the tolerance of p: a walk from the cell holding p
+  // through the facets that are that close (the ball around p meets no other cell).
+  bool is_near_surface(const Point& p, Triangulation::Cell_handle& hint) const {
+    const Triangulation& tr = c3t3_.triangulation();
+    const auto cp = tr.geom_traits().construct_point_3_object();
+    hint = tr.locate(tr.geom_traits().construct_weighted_point_3_object()(p), hint);
+    const Vec3 q{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+    const double reach = tolerance_ * tolerance_;
+    std::vector<Triangulation::Cell_handle> todo{hint};
+    std::unordered_set<const void*> seen{&*hint};
+    while (!todo.empty()) {
+      const Triangulation::Cell_handle c = todo.back();
+      todo.pop_back();
+      for (int f = 0; f < 4; ++f) {
+        Vec3 corner[3];
+        bool is_finite = true;
+        for (int k = 0; k < 3; ++k) {
+          const Triangulation::Vertex_handle v = c->vertex((f + 1 + k) & 3);
+          if (tr.is_infinite(v)) is_finite = false;
+          if (!is_finite) break;
+          const Point x = cp(tr.point(v));
+          corner[k] = {CGAL::to_double(x.x()), CGAL::to_double(x.y()), CGAL::to_double(x.z())};
+        }
+        if (!is_finite || squared_norm(closest_point_on_triangle(q, corner[0], corner[1], corner[2]) - q) > reach)
+          continue;
+        if (c3t3_.is_in_complex(c, f)) return true;
+        const Triangulation::Cell_handle next = c->neighbor(f);
+        if (seen.insert(&*next).second) todo.push_back(next);
+      }
     }
-    surface.triangles.push_back({first, first + 1, first + 2});
+    return false;
   }
-  if (surface.triangles.empty()) return 0;
-  const ClosestPointTree tree(surface);
-  std::size_t inserted = 0;
-  for (const auto& [n, m] : lost) {
-    const auto hit = intersection(Kernel::Segment_3(centre(n), centre(m)));
-    if (std::get<2>(hit) == 0) continue;
-    const Point& p = std::get<0>(hit);
-    std::optional<Vec3> near;
-    if (tree.squared_distance({CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}, near) <=
-        tolerance * tolerance)
-      continue;
-    if (insert_surface_point(c3t3, p, std::get<1>(hit), min_spacing)) ++inserted;
+
+  C3t3& c3t3_;
+  const Domain& domain_;
+  const LabelBlock& block_;
+  double tolerance_;
+  std::vector<std::int16_t> meshed_;      // subdomain of the cell at each centre, -1 = not located
+  std::vector<std::uint8_t> is_changed_;  // voxels whose pairs are tested in the next round
+  std::size_t stamp_ = 0;                 // newest cell when the last round began
+  bool has_run_ = false;
+};
+
+// Surface points added to a refined complex, refined around them only. CGAL's facet and cell
+// refinement levels, built as Mesher_3 builds them, with empty queues and the facets' visitor
+// active from the start (Mesher_3 turns it on after the surface stage): the complex is complete,
+// so only the elements that the new points change enter the queues. refine_mesh_3 would clear the
+// complex and test every facet and cell of the triangulation again: on the whole frog, two such
+// rescans for 3,000 points took most of the voxel check's 76 s.
+class LocalRefiner {
+  using Mesher = CGAL::Mesh_3::Mesher_3<C3t3, Criteria, Domain>;
+
+ public:
+  LocalRefiner(C3t3& c3t3, const Domain& domain, const Criteria& criteria)
+      : c3t3_(c3t3),
+        facets_(c3t3.triangulation(), criteria.facet_criteria_object(), domain, null_level_, c3t3, 0, 0, nullptr),
+        cells_(c3t3.triangulation(), criteria.cell_criteria_object(), domain, facets_, c3t3, 0, nullptr),
+        facets_visitor_(&cells_, &null_visitor_),
+        cells_visitor_(facets_visitor_) {
+    facets_visitor_.activate();
   }
-  return inserted;
-}
+
+  // Inserts `point` on surface patch `index` as Refine_facets_3 inserts its refinement points (the
+  // facets and cells of its conflict zone leave the complex, the new ones are tested and queued),
+  // unless a surface vertex lies closer than `min_spacing` or the point is a vertex already.
+  bool insert(const Point& point, const Domain::Index& index, double min_spacing) {
+    Triangulation& tr = c3t3_.triangulation();
+    const auto cp = tr.geom_traits().construct_point_3_object();
+    if (min_spacing > 0) {
+      const Triangulation::Vertex_handle near = tr.nearest_power_vertex(point);
+      if (near != Triangulation::Vertex_handle() && !tr.is_infinite(near) && c3t3_.in_dimension(near) < 3 &&
+          CGAL::squared_distance(cp(tr.point(near)), point) < min_spacing * min_spacing)
+        return false;
+    }
+    const Triangulation::Weighted_point wp = tr.geom_traits().construct_weighted_point_3_object()(point);
+    bool is_in_zone = false;
+    auto zone = facets_.conflicts_zone(wp, Triangulation::Facet(), is_in_zone);
+    if (zone.locate_type == Triangulation::VERTEX || zone.cells.empty()) return false;
+    Triangulation::Facet none;
+    facets_.before_insertion(none, wp, zone, facets_visitor_);
+    const Triangulation::Vertex_handle v = facets_.insert(wp, zone);
+    c3t3_.set_dimension(v, 2);
+    c3t3_.set_index(v, index);
+    facets_.after_insertion(v, facets_visitor_);
+    return true;
+  }
+
+  // Refines the queued facets, then cells, as Mesher_3 does, until every criterion holds again.
+  void refine() { cells_.refine(cells_visitor_); }
+
+ private:
+  C3t3& c3t3_;
+  CGAL::Mesh_3::Null_mesher_level null_level_;
+  CGAL::Null_mesh_visitor null_visitor_;
+  typename Mesher::Facets_level facets_;
+  typename Mesher::Cells_level cells_;
+  typename Mesher::Facets_visitor facets_visitor_;
+  typename Mesher::Cells_visitor cells_visitor_;
+};
 
 CgalMesh extract(const C3t3& c3t3) {
   CgalMesh out;
@@ -375,12 +525,14 @@ CgalMesh cgal_mesh_labels(const LabelBlock& block, const CgalCriteria& criteria,
       // Both follow the sizes: a coarser mesh asked for is not refined back to the voxels.
       const double spacing = criteria.probe_spacing > 0 ? criteria.probe_spacing : 0.35 * criteria.facet_size;
       const double tolerance = criteria.probe_tolerance > 0 ? criteria.probe_tolerance : 1.5 * criteria.facet_distance;
+      LocalRefiner refiner(c3t3, domain, mesh_criteria);
+      VoxelCheck check(c3t3, domain, block, tolerance);
       for (int round = 0; round < criteria.probe_rounds; ++round) {
-        const std::size_t added = insert_probe_points(c3t3, domain, block, spacing, tolerance);
+        const std::size_t added =
+            check.round([&](const Point& p, const Domain::Index& index) { return refiner.insert(p, index, spacing); });
         out.probe_points.push_back(added);
         if (added == 0) break;
-        CGAL::refine_mesh_3(c3t3, domain, mesh_criteria, params::no_perturb(), params::no_exude(), params::no_lloyd(),
-                            params::no_odt());
+        refiner.refine();
       }
       out.phases.push_back({"probe", seconds_since(start)});
     }

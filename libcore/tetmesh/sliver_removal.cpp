@@ -736,9 +736,10 @@ class Improver {
 
   // --- shape smoothing (every vertex, for the mean quality) ---
 
-  // Moves v as smooth_shapes says; writes only v's position and its tets' qualities, and reads
-  // only its neighbours' positions, so vertices that share no tet may move at the same time.
-  bool move_to_shape(std::size_t v) {
+  // Moves v as smooth_shapes says; writes only v's position and its tets' qualities and radius
+  // ratios, and reads only its neighbours' positions, so vertices that share no tet may move at the
+  // same time. `qualities` and `alphas` are scratch space.
+  bool move_to_shape(std::size_t v, std::vector<double>& qualities, std::vector<double>& alphas) {
     const Kind kind = kind_[v];
     const auto& star = vertex_tets_[v];
     if (kind == Kind::fixed || star.empty()) return false;
@@ -756,7 +757,7 @@ class Improver {
       }
       sum = sum + w * centre;
       weight += w;
-      old_alpha += radius_ratio(q, vi, x);
+      old_alpha += shape_alpha_[static_cast<std::size_t>(t)];
       old_min = std::min(old_min, quality_[static_cast<std::size_t>(t)]);
     }
     if (!(weight > 0)) return false;
@@ -784,12 +785,20 @@ class Improver {
         y = y - dot(y - x, normal) * normal;
         if (!project(vi, y, normal, 0.5 * reach, y)) continue;
       }
-      if (star_quality(vi, y, floor - kMinGain) < floor) continue;
+      if (star_quality(vi, y, floor - kMinGain, &qualities) < floor) continue;
       double new_alpha = 0;
-      for (const int t : star) new_alpha += radius_ratio(tets_[static_cast<std::size_t>(t)], vi, y);
+      alphas.clear();
+      for (const int t : star) {
+        alphas.push_back(radius_ratio(tets_[static_cast<std::size_t>(t)], vi, y));
+        new_alpha += alphas.back();
+      }
       if (!(new_alpha > old_alpha + 1e-9 * static_cast<double>(star.size()))) continue;
       points_[v] = y;
-      for (const int t : star) quality_[static_cast<std::size_t>(t)] = quality(tets_[static_cast<std::size_t>(t)]);
+      // The values just computed at y are those of the tets now: no second computation.
+      for (std::size_t k = 0; k < star.size(); ++k) {
+        quality_[static_cast<std::size_t>(star[k])] = qualities[k];
+        shape_alpha_[static_cast<std::size_t>(star[k])] = alphas[k];
+      }
       return true;
     }
     return false;
@@ -829,11 +838,18 @@ class Improver {
   // Returns the moves.
   std::size_t smooth_shapes(SliverRemovalStats& stats) {
     std::size_t moves = 0;
+    // Each tet's radius ratio, kept up to date by the moves: a tet is in four stars.
+    shape_alpha_.assign(tets_.size(), 0);
+    parallel_for(tets_.size(), options_.threads, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t t = begin; t < end; ++t)
+        if (alive_[t]) shape_alpha_[t] = radius_ratio(tets_[t], -1, {});
+    });
     for (const std::vector<int>& members : independent_classes()) {
       std::vector<std::uint8_t> moved(members.size(), 0);
       parallel_for(members.size(), options_.threads, [&](std::size_t begin, std::size_t end) {
+        std::vector<double> qualities, alphas;
         for (std::size_t k = begin; k < end; ++k)
-          moved[k] = move_to_shape(static_cast<std::size_t>(members[k])) ? 1 : 0;
+          moved[k] = move_to_shape(static_cast<std::size_t>(members[k]), qualities, alphas) ? 1 : 0;
       });
       for (const std::uint8_t m : moved) moves += m;
     }
@@ -891,10 +907,14 @@ class Improver {
   // vertex's triangles would get too thin or turn.
   // Stops early, with a value at most `bound`, once a tet is at most `bound`: the callers only want
   // to know whether a position beats it (most trial positions fail at the first tets).
-  double star_quality(int v, const Vec3& x, double bound = -kInfinity) const {
+  // When `values` is given and the result is above `bound`, it receives each tet's quality.
+  double star_quality(int v, const Vec3& x, double bound = -kInfinity, std::vector<double>* values = nullptr) const {
     double smallest = kInfinity;
+    if (values != nullptr) values->clear();
     for (const int t : vertex_tets_[static_cast<std::size_t>(v)]) {
-      smallest = std::min(smallest, quality(tets_[static_cast<std::size_t>(t)], v, x));
+      const double q = quality(tets_[static_cast<std::size_t>(t)], v, x);
+      if (values != nullptr) values->push_back(q);
+      smallest = std::min(smallest, q);
       if (smallest <= bound) return smallest;
     }
     if (smallest <= kRefused || kind_[static_cast<std::size_t>(v)] != Kind::sliding) return smallest;
@@ -1067,6 +1087,7 @@ class Improver {
   std::vector<Vec3> face_normal_;  // their unit normals before any move
   std::vector<std::vector<int>> vertex_faces_;
   std::vector<double> facet_floor_;  // smallest angle a vertex's triangles may get, degrees
+  std::vector<double> shape_alpha_;  // radius ratio of each tet during a pass of the shape smoothing
 };
 
 }  // namespace

@@ -27,6 +27,7 @@
 
 #include "libcore/errors.h"
 #include "libcore/surface/closest_point.h"
+#include "libcore/tetmesh/label_stages/label_function.h"
 #include "libcore/util/seconds_since.h"
 
 // The Mesh_3 types, in a namespace of their own so that the specialisation below can name them.
@@ -446,37 +447,6 @@ CgalMesh extract(const C3t3& c3t3) {
 }
 
 }  // namespace
-
-int subdomain_at(const LabelBlock& block, const Vec3& local) {
-  const double u[3] = {local.x / block.spacing[0], local.y / block.spacing[1], local.z / block.spacing[2]};
-  int base[3];
-  double frac[3];
-  for (int a = 0; a < 3; ++a) {
-    const double f = std::floor(u[a]);
-    if (!(f >= 0) || f + 1 > block.size[static_cast<std::size_t>(a)] - 1) return 0;  // the margin is background
-    base[a] = static_cast<int>(f);
-    frac[a] = u[a] - f;
-  }
-  int labels[8];
-  double weights[8];
-  int n = 0;
-  for (int corner = 0; corner < 8; ++corner) {
-    const int di = corner & 1, dj = (corner >> 1) & 1, dk = (corner >> 2) & 1;
-    const int label = block.subdomain[voxel_offset(block, base[0] + di, base[1] + dj, base[2] + dk)];
-    const double w = (di ? frac[0] : 1 - frac[0]) * (dj ? frac[1] : 1 - frac[1]) * (dk ? frac[2] : 1 - frac[2]);
-    int m = 0;
-    while (m < n && labels[m] != label) ++m;
-    if (m == n) {
-      labels[n] = label;
-      weights[n++] = 0;
-    }
-    weights[m] += w;
-  }
-  int best = 0;
-  for (int m = 1; m < n; ++m)
-    if (weights[m] > weights[best]) best = m;
-  return labels[best];
-}
 
 CgalMesh cgal_mesh_labels(const LabelBlock& block, const CgalCriteria& criteria, const std::vector<CgalSeed>& seeds,
                           const CgalQualityPlan& plan, unsigned seed) {

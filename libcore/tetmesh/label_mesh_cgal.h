@@ -26,6 +26,12 @@ struct LabelBlock {
   //! Distance of each voxel to the nearest voxel on a boundary of the labels, whole voxels, at most
   //! 255; empty = cells are not graded.
   std::vector<std::uint8_t> depth;
+  //! Per voxel, the code of its strength in the labelling function (label_stages/label_function.h);
+  //! empty = every strength 1, the 0.5 level of trilinear indicators.
+  std::vector<std::uint8_t> strength;
+  //! The strengths' excess over 1 is multiplied by this (1 = the function encloses the voxels'
+  //! volume exactly).
+  double strength_gain = 1;
 };
 
 //! Mesh_3 criteria, millimetres and degrees. Cells of subdomain s get cell_size[s] (index 0 unused);
@@ -101,9 +107,5 @@ struct CgalMesh {
 //! \throw ProcessingError when CGAL fails (its exceptions are translated)
 CgalMesh cgal_mesh_labels(const LabelBlock& block, const CgalCriteria& criteria, const std::vector<CgalSeed>& seeds,
                           const CgalQualityPlan& plan, unsigned seed);
-
-//! The subdomain CGAL's labelled-image domain sees at a local point: of the labels at the 8 voxels
-//! around it, the one whose trilinear indicator is largest (first in corner order on ties); 0 outside.
-int subdomain_at(const LabelBlock& block, const Vec3& local);
 
 }  // namespace core::detail

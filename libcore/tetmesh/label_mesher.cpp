@@ -13,6 +13,7 @@
 #include "libcore/tetmesh/label_stages/components.h"
 #include "libcore/tetmesh/label_stages/coverage.h"
 #include "libcore/tetmesh/label_stages/criteria.h"
+#include "libcore/tetmesh/label_stages/label_function.h"
 #include "libcore/tetmesh/label_stages/seeds.h"
 #include "libcore/tetmesh/label_stages/selection.h"
 #include "libcore/tetmesh/label_stages/thickness.h"
@@ -26,6 +27,13 @@ namespace {
 using namespace label_stages;
 
 constexpr int kMaxSizeRounds = 10;  // meshes made to fit max_tets at most
+// Labels with at least this fraction of their voxels thin have their voxel volume kept (the frog's
+// blood and nerve: 24% and 23%; its organs 1-8%, within 1% of their volume as they are).
+constexpr double kMinThinFraction = 0.15;
+// Twice the excess of the exact-volume strengths: the mesh's facets are chords of the function's
+// curved surface, inside it, and on one- and two-voxel vessels cut about as much again (the frog's
+// blood alone: -4.8% of its voxels with gain 1, -0.8% with 2; nerve -3.3% and +0.3%).
+constexpr double kStrengthGain = 2;
 
 // Everything made from the volume before CGAL runs: the block, its components and thin parts, the seeds.
 struct Prepared {
@@ -44,6 +52,10 @@ Prepared prepare(const Volume& volume, const LabelMeshParams& params, const std:
   p.components = find_components(p.selection.block, /*of_background=*/false);
   p.is_dropped = drop_small_components(p.selection.block, p.components, params.min_component);
   p.thin = find_thin_parts(p.selection.block, p.components, p.selection.label_of.size(), params);
+  if (params.keep_voxel_volume) {
+    p.selection.block.strength = voxel_strengths(p.selection.block, kMinThinFraction);
+    p.selection.block.strength_gain = kStrengthGain;
+  }
   p.seeds = make_seeds(p.selection.block, p.components, p.is_dropped, p.thin.is_thin, params.threads);
   p.thin.is_thin.clear();
   p.thin.is_thin.shrink_to_fit();

@@ -70,6 +70,10 @@ struct LabelMeshParams {
   bool thin_sizing = true;        //!< finer sizes where parts are 1-2 voxels thick
   double thin_size = 0;           //!< facet and cell size there, mm; 0 = the smallest voxel spacing
   double surface_error = 0;       //!< error of surface points, mm; 0 = 1/100 of the smallest spacing
+  //! The labelling function keeps thin labels' voxel volume (thin voxels vote with strengths that
+  //! grow with their convex edges) rather than being the 0.5 level of trilinear indicators, which
+  //! cuts vessels and corners (label_stages/label_function.h).
+  bool keep_voxel_volume = true;
   //! Distance transforms and the shape smoothing (same result for any count); CGAL's refinement and
   //! the sliver removal are sequential.
   int threads = 1;

@@ -7,6 +7,7 @@
 
 #include "libcore/errors.h"
 #include "libcore/tetmesh/label_stages/criteria.h"
+#include "libcore/tetmesh/label_stages/label_function.h"
 #include "libcore/tetmesh/label_stages/spatial_order.h"
 #include "libcore/tetmesh/sliver_removal.h"
 #include "libcore/tetmesh/tet_quality.h"

@@ -6,7 +6,9 @@ Reads VOLUME.mha (MET_SHORT labels, axis-aligned), OUT.node/.ele (TetGen, 1-base
 and OUT.surf.ply (binary, float xyz, region/region2). Prints one JSON object:
   positive        every tet has a positive signed volume
   centroid_match  fraction of tets whose region equals the label CGAL's domain gives at the centroid
-                  (of the 8 voxels around it, the label whose trilinear indicator is largest)
+                  (of the 8 voxels around it, the label whose trilinear vote is largest, each voxel's
+                  weight times its strength: thin voxels of labels at least 15% thin are stronger
+                  by their convex edges, libcore/tetmesh/label_stages/label_function.h)
   nearest_match   fraction whose region equals the label of the voxel nearest to the centroid
   interface       for each pair (a, b) of regions: the triangles of OUT.surf.ply between them, and
                   whether they are exactly the faces shared by a tet of a and a tet of b, each once,
@@ -83,6 +85,37 @@ def main():
             return values[i + size[0] * (j + size[1] * k)]
         return 0
 
+    # vol2tet's voxel strengths, computed here from their definition (all labels meshed).
+    STRENGTH = {1: 1.25, 2: 1.4, 3: 1.55, 4: 1.63, 5: 1.7, 8: 1.95, 12: 2.4}
+    GAIN, MIN_THIN_FRACTION = 2, 0.15
+
+    def foreign(i, j, k):
+        v = label(i, j, k)
+        return [(label(i - (a == 0), j - (a == 1), k - (a == 2)) != v) + (label(i + (a == 0), j + (a == 1), k + (a == 2)) != v)
+                for a in range(3)]
+
+    def is_interior(i, j, k):
+        return foreign(i, j, k) == [0, 0, 0]
+
+    codes, voxels, thin = {}, Counter(), Counter()
+    for k in range(size[2]):
+        for j in range(size[1]):
+            for i in range(size[0]):
+                v = label(i, j, k)
+                if v == 0:
+                    continue
+                voxels[v] += 1
+                fx, fy, fz = foreign(i, j, k)
+                if (fx, fy, fz) == (0, 0, 0):
+                    continue
+                if any(label(i + di, j + dj, k + dk) == v and is_interior(i + di, j + dj, k + dk)
+                       for di in (-1, 0, 1) for dj in (-1, 0, 1) for dk in (-1, 0, 1)):
+                    continue
+                thin[v] += 1
+                codes[(i, j, k)] = fx * fy + fy * fz + fz * fx
+    strength = {ijk: 1 + GAIN * (STRENGTH[c] - 1) for ijk, c in codes.items()
+                if c and thin[label(*ijk)] >= MIN_THIN_FRACTION * voxels[label(*ijk)]}
+
     def domain_label(p):
         u = [(p[a] - offset[a]) / spacing[a] for a in range(3)]
         base_ = [math.floor(x) for x in u]
@@ -92,7 +125,7 @@ def main():
         for corner in range(8):
             d = (corner & 1, (corner >> 1) & 1, (corner >> 2) & 1)
             l = label(base_[0] + d[0], base_[1] + d[1], base_[2] + d[2])
-            w = 1.0
+            w = strength.get((base_[0] + d[0], base_[1] + d[1], base_[2] + d[2]), 1.0)
             for a in range(3):
                 w *= f[a] if d[a] else 1 - f[a]
             if l not in weights:

@@ -20,7 +20,7 @@ echo "sheet: Hausdorff max $thin_max mm with thin sizing, $plain_max mm without"
 # without it, the sheet is meshed but much of it is missed, which the report and a warning say.
 [ "$(json thin.json "(j['labels']['4']['covered'] >= 0.95, j['labels']['4']['components_partly_lost'])")" = "(True, [])" ] ||
   fail "thin: covered $(json thin.json "j['labels']['4']['covered']"), partly lost $(json thin.json "j['labels']['4']['components_partly_lost']")"
-vol2tet sheet.vdb --label 4 -o coarse --no-thin --size 6 --min-dihedral 0 --max-dihedral 180 --json >coarse.json 2>coarse.err
+vol2tet sheet.vdb --label 4 -o coarse --no-thin --size 8 --min-dihedral 0 --max-dihedral 180 --json >coarse.json 2>coarse.err
 [ "$(json coarse.json "[(p['voxels'], p['covered'] < 0.95, p['voxels_covered'] < 1710) for p in j['labels']['4']['components_partly_lost']]")" = "[(1800, True, True)]" ] ||
   fail "coarse: partly lost $(json coarse.json "j['labels']['4']['components_partly_lost']")"
 grep -Eq '^vol2tet: warning: label 4: a component of 1800 voxels at \(.*\) mm is partly lost: [0-9.]+% of its voxels covered, its surface up to [0-9.]+ mm from the mesh at \(.*\) \(sheet\.vdb\)$' coarse.err ||

@@ -10,6 +10,7 @@
 
 #include "libcore/errors.h"
 #include "libcore/tetmesh/label_mesh_cgal.h"
+#include "libcore/tetmesh/label_stages/label_function.h"
 #include "libcore/tetmesh/tet_quality.h"
 #include "tests/unit/volume/volume_builders.h"
 

@@ -129,14 +129,29 @@ TEST(MeshLabels, MirroredGridKeepsTetsPositiveAndTheSameShape) {
   EXPECT_EQ(a.mesh.n_tets(), b.mesh.n_tets());  // the same lattice mesh, mirrored
   EXPECT_NEAR(total_volume(a.mesh), total_volume(b.mesh), 1e-9 * total_volume(a.mesh));
   EXPECT_NEAR(qa.min_dihedral.min, qb.min_dihedral.min, 1e-9);
-  // world positions: z = 30 + 1.5 k against 30 - 1.5 k
-  double za = 0, zb = 0;
-  for (const auto& p : a.mesh.points) za += p.z;
-  for (const auto& p : b.mesh.points) zb += p.z;
-  za /= static_cast<double>(a.mesh.points.size());
-  zb /= static_cast<double>(b.mesh.points.size());
+  // world positions: z = 30 + 1.5 k against 30 - 1.5 k; the tets' centroid is the voxels'
+  const auto centroid_z = [](const core::TetMesh& m) {
+    double volume = 0, moment = 0;
+    for (const auto& t : m.tets) {
+      const auto& p = m.points;
+      const double v = core::tet_metrics(p[static_cast<std::size_t>(t[0])], p[static_cast<std::size_t>(t[1])],
+                                         p[static_cast<std::size_t>(t[2])], p[static_cast<std::size_t>(t[3])])
+                           .volume;
+      double z = 0;
+      for (const int n : t) z += p[static_cast<std::size_t>(n)].z / 4;
+      volume += v;
+      moment += v * z;
+    }
+    return moment / volume;
+  };
+  double voxels = 0, k_sum = 0;
+  for (int k = 0; k < 10; ++k)
+    for (int j = 0; j < 11; ++j)
+      for (int i = 0; i < 11; ++i)
+        if (std::hypot(i - 5.3, j - 5.1, k - 4.8) <= 3.5) voxels += 1, k_sum += k;
+  const double za = centroid_z(a.mesh), zb = centroid_z(b.mesh);
   EXPECT_NEAR(za - 30, 30 - zb, 1e-6);
-  EXPECT_NEAR(za, 30 + 1.5 * 4.8, 0.5);
+  EXPECT_NEAR(za, 30 + 1.5 * k_sum / voxels, 0.15);
 }
 
 TEST(MeshLabels, ThinSheetIsFoundThinAndBlobIsNot) {

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <ctime>
 #include <fstream>
-#include <future>
 #include <map>
 #include <optional>
 #include <string>
@@ -194,14 +193,6 @@ void run(const core::cli::Args& args, core::cli::Report& report) {
   std::optional<core::MaterialCheck> materials_before;
   std::vector<core::Vec3> points_before;
   if (core::is_multi_material(mesh)) materials_before = core::check_materials(mesh), points_before = mesh.points;
-  // The input's intersecting pairs, found on a thread of their own while the smoothing runs.
-  core::SurfaceMesh unsmoothed;  // declared before the future, so it outlives the thread
-  std::future<std::vector<std::array<int, 2>>> input_pairs;
-  if (materials_before) {
-    unsmoothed = mesh;
-    input_pairs = std::async(params.threads > 1 ? std::launch::async : std::launch::deferred,
-                             [&unsmoothed] { return core::intersecting_face_pairs(unsmoothed, 1); });
-  }
   const core::SmoothResult result = core::smooth(mesh, params, args.progress("smoothing"));
   // The offsets stay below half an edge: beyond, faces would fold over their neighbours.
   std::optional<core::VolumeRestoreResult> restored;
@@ -209,7 +200,7 @@ void run(const core::cli::Args& args, core::cli::Report& report) {
     restored = core::restore_material_volumes(mesh, *target_volumes, 0.5 * mean_edge_length(mesh),
                                               materials_before->is_junction_corner);
   std::optional<core::IntersectionGuard> guard;
-  if (materials_before) guard = core::restore_intersecting(mesh, points_before, input_pairs.get(), params.threads);
+  if (materials_before) guard = core::restore_intersecting(mesh, points_before, params.threads);
   const double cpu_seconds = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
   const std::chrono::duration<double> smoothing = std::chrono::steady_clock::now() - start;
   formats::write_surface(mesh, args.output(), {args.flag("ascii"), args.provenance()});

@@ -51,9 +51,27 @@ double mean_edge(const SurfaceMesh& mesh) {
 }  // namespace
 
 IntersectionGuard restore_intersecting(SurfaceMesh& mesh, const std::vector<Vec3>& before, int threads) {
-  SurfaceMesh input = mesh;
-  input.points = before;
-  return restore_intersecting(mesh, before, intersecting_face_pairs(input, threads), threads);
+  // Only the pairs intersecting after the step can be new: each is tested on the points before,
+  // which spares a second search of the whole surface.
+  const auto corners = [&mesh](const std::vector<Vec3>& points, int f) {
+    const auto& t = mesh.triangles[static_cast<std::size_t>(f)];
+    return std::array<Vec3, 3>{points[static_cast<std::size_t>(t[0])], points[static_cast<std::size_t>(t[1])],
+                               points[static_cast<std::size_t>(t[2])]};
+  };
+  const auto is_proper = [&mesh](const std::array<Vec3, 3>& p, int f) {
+    const auto& t = mesh.triangles[static_cast<std::size_t>(f)];
+    const Vec3 n = cross(p[1] - p[0], p[2] - p[0]);
+    return dot(n, n) != 0 && t[0] != t[1] && t[1] != t[2] && t[0] != t[2];
+  };
+  std::vector<std::array<int, 2>> input_pairs;
+  for (const auto& pair : intersecting_face_pairs(mesh, threads)) {
+    const auto a = corners(before, pair[0]), b = corners(before, pair[1]);
+    if (is_proper(a, pair[0]) && is_proper(b, pair[1]) &&
+        triangles_intersect(a, mesh.triangles[static_cast<std::size_t>(pair[0])], b,
+                            mesh.triangles[static_cast<std::size_t>(pair[1])]))
+      input_pairs.push_back(pair);
+  }
+  return restore_intersecting(mesh, before, input_pairs, threads);
 }
 
 IntersectionGuard restore_intersecting(SurfaceMesh& mesh, const std::vector<Vec3>& before,

@@ -25,7 +25,8 @@
 namespace core {
 
 struct IntersectionGuard {
-  std::size_t input_pairs = 0;    //!< intersecting pairs of the input
+  //! intersecting pairs of the input (restore_intersecting without them: those still there after)
+  std::size_t input_pairs = 0;
   std::size_t created_pairs = 0;  //!< new pairs the step made at first
   std::size_t rounds = 0;         //!< undo rounds run
   //! vertices where the step was undone: put back (smoothing), or locked in the input (decimation)
@@ -46,7 +47,9 @@ IntersectionGuard restore_intersecting(SurfaceMesh& mesh, const std::vector<Vec3
                                        const std::vector<std::array<int, 2>>& input_pairs, int threads = 1);
 
 //! \brief Puts back to `before` the vertices of every pair of faces of `mesh` that intersect now and
-//!   did not with the points `before` (see the file comment).
+//!   did not with the points `before` (see the file comment). The input is not searched as a
+//!   whole: each pair found now is tested with the points `before`, so `input_pairs` counts the
+//!   input's pairs that are still there.
 //! \pre `mesh` has the faces it had with `before` as its points
 IntersectionGuard restore_intersecting(SurfaceMesh& mesh, const std::vector<Vec3>& before, int threads = 1);
 

@@ -108,4 +108,26 @@ TEST(IntersectionGuard, PutsBackOnlyTheVerticesOfNewPairs) {
                                                         "undone_vertices": 1, "pairs_left": 0})"));
 }
 
+TEST(IntersectionGuard, APairTheInputHadIsKeptAndCountedAsTheInputs) {
+  // Triangle 1 pierces triangle 0 before and after the "smoothing", which moves it a little.
+  SurfaceMesh m;
+  m.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0.2, 0.2, 1}, {0.3, 0.2, -1}, {0.2, 0.3, 0.5}};
+  m.triangles = {{0, 1, 2}, {3, 4, 5}};
+  const std::vector<core::Vec3> before = m.points;
+  m.points[3] = {0.25, 0.2, 1};
+  const core::IntersectionGuard g = core::restore_intersecting(m, before);
+  EXPECT_EQ(g.input_pairs, 1u);
+  EXPECT_EQ(g.created_pairs, 0u);
+  EXPECT_EQ(g.undone_vertices, 0u);
+  EXPECT_EQ(m.points[3], (core::Vec3{0.25, 0.2, 1}));
+  // A degenerate face before (all on a line) is not the input's pair: the pair is new, undone.
+  std::vector<core::Vec3> flat = before;
+  flat[3] = {0.2, 0.2, 1}, flat[4] = {0.2, 0.2, 2}, flat[5] = {0.2, 0.2, 3};
+  SurfaceMesh n = m;
+  const core::IntersectionGuard h = core::restore_intersecting(n, flat);
+  EXPECT_EQ(h.input_pairs, 0u);
+  EXPECT_EQ(h.created_pairs, 1u);
+  EXPECT_EQ(n.points[4], flat[4]);
+}
+
 }  // namespace

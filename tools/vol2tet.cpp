@@ -22,6 +22,7 @@
 #include "libcore/tetmesh/tet_quality.h"
 #include "libcore/util/peak_memory.h"
 #include "libcore/util/seconds_since.h"
+#include "libcore/util/thread_limit.h"
 #include "libcore/volume/volume.h"
 
 namespace {
@@ -223,6 +224,8 @@ nlohmann::json write_outputs(const core::cli::Args& args, const core::LabelMeshR
 nlohmann::json statistic(const core::Statistic& s) { return {{"min", s.min}, {"mean", s.mean}, {"max", s.max}}; }
 
 void run(const core::cli::Args& args, core::cli::Report& report) {
+  // --threads bounds TBB's pool too, which OpenVDB's reading uses.
+  const core::ThreadLimit thread_limit(args.threads());
   const std::string& input = args.input();
   const std::string where = input == "-" ? "stdin" : input;
   const formats::MesherOutput out = formats::mesher_output(args.output());

@@ -93,6 +93,9 @@ core::cli::Spec spec() {
               core::cli::at_least(0))
       .option("thin-size", 0.0, "facet and cell size on parts 1-2 voxels thick, mm (0 = the smallest voxel spacing)")
       .flag("no-thin", "no finer sizes on thin parts")
+      .flag("plain-labels",
+            "the labels' surface at the 0.5 level of trilinear indicators, as marching cubes puts it, "
+            "instead of keeping thin labels' voxel volume (a one-voxel vessel then keeps 61% of its section)")
       .option("surface-error", 0.0, "error of surface points, mm (0 = 1/100 of the smallest voxel spacing)")
       .flag("no-vtk", "do not write OUT.vtk")
       .flag("ascii", "write OUT.vtk and OUT.surf.ply as ASCII instead of binary")
@@ -168,6 +171,7 @@ core::LabelMeshParams mesh_params(const core::cli::Args& args, const core::Volum
   p.phase_time_limit = args.get<double>("time-limit");
   p.min_component = static_cast<std::size_t>(args.get<int>("min-component"));
   p.thin_sizing = !args.flag("no-thin");
+  p.keep_voxel_volume = !args.flag("plain-labels");
   p.thin_size = args.get<double>("thin-size");
   p.surface_error = args.get<double>("surface-error");
   p.threads = args.threads();

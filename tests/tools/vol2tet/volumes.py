@@ -10,6 +10,8 @@ usage: volumes.py KIND OUT.mha
   sheet    label 4: a slab two voxels thick (k = 10, 11) of 30 x 30 voxels, and label 5 a ball beside it
   mask     image 0/255: a ball of radius 6 (a volseg mask)
   hollow   label 1 between radius 3 and 9 (a ball with a cavity); prints the analytic volume
+  vessels  label 1: a one-voxel vessel (i = 3..26, j = k = 6) and a 2 x 2 one (j = 3..22) joined by a
+           one-voxel bend; prints the voxel count
 Only the standard library is used.
 """
 import math
@@ -65,6 +67,16 @@ def main():
                 return 5
             return 0
         write_mha(out, size, grid(size, label), "MET_SHORT")
+    elif kind == "vessels":
+        size = (30, 26, 14)
+        def label(i, j, k):
+            thin = 3 <= i <= 26 and j == 6 and k == 6
+            thick = 17 <= i <= 18 and 3 <= j <= 22 and 9 <= k <= 10
+            bend = i == 17 and j == 6 and 7 <= k <= 8
+            return 1 if thin or thick or bend else 0
+        values = grid(size, label)
+        write_mha(out, size, values, "MET_SHORT")
+        print(sum(1 for v in values if v))
     elif kind == "mask":
         size = (18, 18, 18)
         write_mha(out, size, grid(size, lambda i, j, k: 255 if math.dist((i, j, k), (8.6, 8.5, 8.4)) <= 6 else 0),

@@ -24,6 +24,7 @@
 #include <gdcmTag.h>
 #include <gdcmTrace.h>
 #include <gdcmTransferSyntax.h>
+#include <sys/stat.h>
 
 #include <algorithm>
 #include <array>
@@ -466,6 +467,7 @@ unsigned plausible_frames(const Header& h) {
 
 //! The header of `path`, or nothing when it is not a DICOM file holding an image (SR, DICOMDIR,
 //! RT structure set, not DICOM at all...). GDCM reads up to the pixel data and skips it.
+//! \throw core::InputError for a damaged file, and for an image header without pixel data
 std::optional<Header> read_header(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in || !has_dicom_signature(in)) return std::nullopt;
@@ -489,9 +491,15 @@ std::optional<Header> read_header(const std::string& path) {
   h.is_deflated = ts == gdcm::TransferSyntax::DeflatedExplicitVRLittleEndian;
   h.has_float_pixels = ds.FindDataElement(kFloatPixelData) || ds.FindDataElement(kDoubleFloatPixelData);
   if (!h.is_deflated) locate_pixel_data(in, ts, h);
-  if (h.pixel_value_offset < 0 && !h.is_deflated && !h.has_float_pixels) return std::nullopt;
   std::error_code error;
   h.file_size = fs::file_size(path, error);
+  if (h.pixel_value_offset < 0 && !h.is_deflated && !h.has_float_pixels) {
+    // Rows and Columns with no pixels after them: a slice cut short (at its pixel data, or between
+    // the elements of its image module), not another kind of object. Skipping it would leave a
+    // silent gap in its series.
+    throw core::InputError("DICOM image without pixel data (7FE0,0010): the file ends after its header",
+                           core::Location::at_byte(path, static_cast<std::int64_t>(h.file_size)));
+  }
 
   h.sop_instance_uid = text(ds, kSopInstanceUid);
   h.series_uid = text(ds, kSeriesInstanceUid);
@@ -1237,14 +1245,15 @@ void collect_input(const std::string& input, std::vector<std::string>& files, st
   files.push_back(input);
 }
 
-//! The same file named twice (a folder and a DICOMDIR in it, overlapping inputs) counts once.
+//! The same file named twice (a folder and a DICOMDIR in it, overlapping inputs, links) counts
+//! once. A file is known by its device and inode: one stat, where a canonical path costs a system
+//! call per component of the path (a fifth of a small file's scan).
 std::vector<std::string> unique_files(const std::vector<std::string>& files) {
-  std::set<std::string> seen;
+  std::set<std::pair<dev_t, ino_t>> seen;
   std::vector<std::string> unique;
   for (const std::string& f : files) {
-    std::error_code error;
-    const fs::path canonical = fs::weakly_canonical(f, error);
-    if (seen.insert(error ? f : canonical.string()).second) unique.push_back(f);
+    struct stat status {};
+    if (stat(f.c_str(), &status) != 0 || seen.insert({status.st_dev, status.st_ino}).second) unique.push_back(f);
   }
   return unique;
 }

@@ -70,6 +70,8 @@ case_nrrd_unknown_encoding() { printf 'NRRD0004\ntype: uint8\ndimension: 3\nsize
 case_nrrd_data_file_missing() { printf 'NRRD0004\ntype: uint8\ndimension: 3\nsizes: 2 2 2\nencoding: raw\ndata file: gone.raw\n' >in.nhdr; previous out.vdb; bad 2 'gone\.raw|in\.nhdr.*' dcm2vol in.nhdr -o out.vdb; }
 case_dicom_empty_folder() { mkdir series; previous out.vdb; bad 2 'series' dcm2vol series -o out.vdb; }
 case_dicom_file_cut() { mkdir series; volphantom -o ph --size 8,8,8 -q; cp ph/IM0001.dcm ph/IM0002.dcm series/; rm -r ph; head -c 700 series/IM0002.dcm >c && mv c series/IM0002.dcm; previous out.vdb; bad 2 'series/IM0002\.dcm, byte [0-9]+' dcm2vol series -o out.vdb; }
+# A slice cut exactly before its PixelData tag: a whole header, no pixels. Not a file to skip.
+case_dicom_slice_cut_before_pixel_data() { mkdir series; volphantom -o ph --size 8,8,8 -q; cp ph/IM0001.dcm ph/IM0002.dcm series/; rm -r ph; at=$(LC_ALL=C grep -obUaP '\xe0\x7f\x10\x00' series/IM0002.dcm | head -1 | cut -d: -f1); head -c "$at" series/IM0002.dcm >c && mv c series/IM0002.dcm; previous out.vdb; bad 2 "series/IM0002\\.dcm, byte $at" dcm2vol series -o out.vdb; }
 case_dicom_element_longer_than_file() { cp "$MEDMESH_SOURCE_DIR/tests/fuzz/regressions/dicom/element-length-past-the-file.dcm" in.dcm; previous out.vdb; bad 2 'in\.dcm, byte [0-9]+' dcm2vol in.dcm -o out.vdb; }
 case_vdb_cut() { labels_vdb t.vdb; head -c 300 t.vdb >in.vdb; rm t.vdb; previous out.ply; bad 2 'in\.vdb.*' vol2surf in.vdb -o out.ply; }
 case_vdb_byte_changed() { labels_vdb in.vdb; printf '\x55' | dd of=in.vdb bs=1 seek=400 conv=notrunc status=none; previous out.vdb; bad 2 'in\.vdb.*' volseg in.vdb --threshold 1: -o out.vdb; }

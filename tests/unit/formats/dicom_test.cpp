@@ -984,6 +984,27 @@ TEST(DicomBadInput, TruncatedPixelData) {
   expect_no_phi(e.message(), "error");
 }
 
+// A slice cut exactly before its PixelData is a whole header without pixels: an error naming the
+// file and where it ends, never a slice skipped in silence (a gap in its series).
+TEST(DicomBadInput, SliceCutBeforeItsPixelDataIsAnErrorNamingIt) {
+  for (TS::TSType ts : {TS::ExplicitVRLittleEndian, TS::ImplicitVRLittleEndian, TS::ExplicitVRBigEndian}) {
+    test::TempDir dir;
+    Series s;
+    const std::vector<std::string> files = write_series(dir.path(), s, ts);
+    const std::string bytes = test::read_file(files[3]);
+    const std::string tag_bytes =
+        ts == TS::ExplicitVRBigEndian ? std::string("\x7f\xe0\x00\x10", 4) : std::string("\xe0\x7f\x10\x00", 4);
+    const std::size_t tag = bytes.find(tag_bytes);  // the last element: nothing before it holds these bytes
+    ASSERT_NE(tag, std::string::npos) << TS::GetTSString(ts);
+    test::write_file(files[3], bytes.substr(0, tag));
+    const core::InputError e = input_error([&] { formats::scan_dicom({dir.path()}); });
+    EXPECT_EQ(e.where().path, files[3]) << TS::GetTSString(ts);
+    EXPECT_EQ(e.where().byte, static_cast<std::int64_t>(tag)) << TS::GetTSString(ts);
+    EXPECT_NE(std::string(e.what()).find("without pixel data (7FE0,0010)"), std::string::npos) << e.what();
+    expect_no_phi(e.message(), "error");
+  }
+}
+
 // A raw PixelData that declares 4 GB but is followed by all of its frames: GDCM would allocate and
 // zero-fill the declared length before reading (fuzz finding 9). The declared length is checked
 // against the file, not only the bytes the frames need.

@@ -123,10 +123,44 @@ class Improver {
       }
       if (!is_changed) break;
     }
+    rescue_stuck_tets(stats);
     compact();
     measure(stats.min_after, stats.max_after, stats.below_after);
     stats.removal_seconds = seconds_since(removal_start);
     return stats;
+  }
+
+  // Tets the passes left below the target: the vertices around their corners move first (hill
+  // climbing on their own worst tets), which changes the tets that held the corners back, then the
+  // tet is worked on again. Only when such tets are left, so a mesh that reached the target is the
+  // same; a try that would otherwise be repeated from CGAL's refinement is often saved (the frog's
+  // kidney and retina were one tet short of 30 degrees on one seed each).
+  void rescue_stuck_tets(SliverRemovalStats& stats) {
+    for (int round = 0; round < 2; ++round) {
+      std::vector<int> stuck;
+      for (std::size_t t = 0; t < tets_.size(); ++t)
+        if (alive_[t] && quality_[t] < options_.target) stuck.push_back(static_cast<int>(t));
+      if (stuck.empty()) return;
+      for (const int t : stuck) {
+        if (!alive_[static_cast<std::size_t>(t)] || quality_[static_cast<std::size_t>(t)] >= options_.target) continue;
+        const std::array<int, 4> corners = tets_[static_cast<std::size_t>(t)];
+        std::vector<int> around;
+        for (const int v : corners)
+          for (const int u : vertex_tets_[static_cast<std::size_t>(v)])
+            for (const int w : tets_[static_cast<std::size_t>(u)])
+              if (!has(corners, w)) around.push_back(w);
+        std::sort(around.begin(), around.end());
+        around.erase(std::unique(around.begin(), around.end()), around.end());
+        for (const int w : around) smooth_vertex(w, stats);
+        if (!alive_[static_cast<std::size_t>(t)] || improve_topology(t, stats)) continue;
+        for (const int v : corners) {
+          if (!alive_[static_cast<std::size_t>(t)] || quality_[static_cast<std::size_t>(t)] >= options_.target) break;
+          smooth_vertex(v, stats);
+        }
+        if (alive_[static_cast<std::size_t>(t)] && quality_[static_cast<std::size_t>(t)] < options_.target)
+          insert_vertex(t, stats);
+      }
+    }
   }
 
   std::vector<BoundaryTriangle> boundary() const {

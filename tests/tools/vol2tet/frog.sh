@@ -15,3 +15,8 @@ echo "spleen: $(json spleen.json "j['tets']") tets, min dihedral $(json spleen.j
 tetquality spleen.vtk --json >quality.json
 [ "$(json quality.json "j['alpha']['mean'] >= 0.78 and j['min_dihedral']['min'] >= 30 and j['max_dihedral']['max'] <= 150")" = True ] ||
   fail "spleen by tetquality: alpha $(json quality.json "j['alpha']"), dihedral $(json quality.json "(j['min_dihedral'], j['max_dihedral'])")"
+# The retina (label 4) with its first seed alone: the passes leave one tet at 29.98 degrees, which
+# the second chance (the vertices around it smoothed first) lifts, instead of a second try.
+vol2tet frog.vdb --label 4 --tries 1 -o retina --no-vtk --json >retina.json
+[ "$(json retina.json "j['min_dihedral']['min'] >= 30 and j['max_dihedral']['max'] <= 150 and j['inverted'] == 0")" = True ] ||
+  fail "retina, one try: dihedral angles $(json retina.json "(j['min_dihedral'], j['max_dihedral'])")"

@@ -28,12 +28,14 @@ using namespace label_stages;
 
 constexpr int kMaxSizeRounds = 10;  // meshes made to fit max_tets at most
 // Labels with at least this fraction of their voxels thin have their voxel volume kept (the frog's
-// blood and nerve: 24% and 23%; its organs 1-8%, within 1% of their volume as they are).
+// blood and nerve: 24% and 23%; its other labels 1-8%, within 1.4% of their volume as they are).
 constexpr double kMinThinFraction = 0.15;
-// Twice the excess of the exact-volume strengths: the mesh's facets are chords of the function's
-// curved surface, inside it, and on one- and two-voxel vessels cut about as much again (the frog's
-// blood alone: -4.8% of its voxels with gain 1, -0.8% with 2; nerve -3.3% and +0.3%).
-constexpr double kStrengthGain = 2;
+// The exact-volume strengths' excess, 1.6 times: the mesh's facets are chords of the function's
+// curved surface, inside it, and on one- and two-voxel vessels cut off more again. The frog's blood
+// alone: -4.8% of its voxels with gain 1, -1.6% with 1.6, 0.0% with 2; nerve -3.3%, 0.0%, +1.3%.
+// 1.6 keeps the mean distance to the labels' marching-cubes surface (itself about 6% smaller than
+// the voxels on vessels) at 0.12 mm, where 2 makes it 0.13.
+constexpr double kStrengthGain = 1.6;
 
 // Everything made from the volume before CGAL runs: the block, its components and thin parts, the seeds.
 struct Prepared {

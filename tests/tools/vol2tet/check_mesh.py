@@ -87,7 +87,7 @@ def main():
 
     # vol2tet's voxel strengths, computed here from their definition (all labels meshed).
     STRENGTH = {1: 1.25, 2: 1.4, 3: 1.55, 4: 1.63, 5: 1.7, 8: 1.95, 12: 2.4}
-    GAIN, MIN_THIN_FRACTION = 2, 0.15
+    GAIN, MIN_THIN_FRACTION = 1.6, 0.15
 
     def foreign(i, j, k):
         v = label(i, j, k)

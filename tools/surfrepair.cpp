@@ -16,6 +16,7 @@
 #include "libcore/surface/material_check_report.h"
 #include "libcore/surface/surface_check_report.h"
 #include "libcore/surface/surface_repair.h"
+#include "libcore/surface/surface_repair_materials.h"
 
 namespace {
 
@@ -23,8 +24,10 @@ core::cli::Spec spec() {
   return core::cli::Spec("surfrepair", "repair a triangle surface until surfcheck finds it clean")
       .input("input", "surface to repair (.ply, '-' = stdin)")
       .output("repaired surface (.ply or .vtk, '-' = PLY on stdout)")
-      .option("merge-distance", 0.0, "mm: merge vertices this close (0 = exact duplicates only)", core::cli::at_least(0.0))
-      .option("max-hole-edges", 100, "fill holes with at most this many boundary edges (0 = none)", core::cli::at_least(0))
+      .option("merge-distance", 0.0, "mm: merge vertices this close (0 = exact duplicates only)",
+              core::cli::at_least(0.0))
+      .option("max-hole-edges", 100, "fill holes with at most this many boundary edges (0 = none)",
+              core::cli::at_least(0))
       .flag("keep-self-intersections", "do not remove self-intersections (the result then fails if it has any)")
       .flag("ascii", "write ASCII PLY or VTK instead of binary")
       .example("surfrepair spleen.ply -o spleen_clean.ply")
@@ -55,6 +58,21 @@ nlohmann::json changes_of(const core::RepairReport& r) {
           {"isolated_vertices", r.isolated_vertices}};
 }
 
+// "2 merged vertices, 1 reoriented face"; "" when nothing changed.
+std::string material_changes_text(const core::MaterialRepairReport& r) {
+  std::string text;
+  const auto add = [&text](std::size_t n, const char* what) {
+    if (n == 0) return;
+    text += (text.empty() ? "" : ", ") + std::to_string(n) + " " + what;
+  };
+  add(r.merged_vertices, "merged vertices");
+  add(r.repeated_vertex_faces, "faces repeating a vertex removed");
+  add(r.duplicate_faces, "repeated faces removed");
+  add(r.reoriented_faces, "faces turned to agree with their sheet");
+  add(r.isolated_vertices, "unused vertices dropped");
+  return text;
+}
+
 void run(const core::cli::Args& args, core::cli::Report& report) {
   const auto start = std::chrono::steady_clock::now();
   const std::string& input = args.input();
@@ -62,22 +80,40 @@ void run(const core::cli::Args& args, core::cli::Report& report) {
   core::SurfaceMesh mesh = formats::read_surface(input);
   if (mesh.triangles.empty()) throw core::InputError("surface has no triangles", {where});
   // A multi-material surface: the single-surface repairs (non-manifold edges cut apart, shells
-  // oriented by nesting) would undo its interfaces and junctions. A clean one is written as it is;
-  // defects are named (surfcheck lists them all) and nothing is written.
+  // oriented by nesting) would undo its interfaces and junctions; it gets the repairs that keep
+  // every face's labels (surface_repair_materials.h). A clean one comes out unchanged; one still
+  // not clean after them is refused naming the defect (surfcheck lists them all), nothing written.
   if (core::is_multi_material(mesh)) {
+    core::MaterialRepairParams repair;
+    repair.merge_distance = args.get<double>("merge-distance");
+    const core::MaterialRepairReport r = core::repair_materials(mesh, repair);
     core::SurfaceCheckOptions options;
     options.threads = args.threads();
     const core::SurfaceCheck faces = core::check_surface(mesh, options);
     const core::MaterialCheck materials = core::check_materials(mesh, 3);
     if (!core::is_clean_multi_material(materials, faces))
-      throw core::InputError("multi-material surfaces (region/region2) are not repaired, only checked: " +
-                                 core::multi_material_summary(materials, faces) +
-                                 (materials.is_consistent() ? "" : "; " + core::first_material_defect(materials, mesh)),
-                             {where});
+      throw core::InputError(
+          std::string("multi-material surface (region/region2) ") +
+              (r.changes() > 0 ? "still not clean after its repairs (" + material_changes_text(r) + ")"
+                               : "not clean, and none of its repairs applies") +
+              ": " + core::multi_material_summary(materials, faces) +
+              (materials.is_consistent() ? "" : "; " + core::first_material_defect(materials, mesh)),
+          {where});
     formats::write_surface(mesh, args.output(), {args.flag("ascii"), args.provenance()});
+    report.add("vertices_in", r.vertices_in);
+    report.add("triangles_in", r.triangles_in);
+    report.add("vertices_out", r.vertices_out);
+    report.add("triangles_out", r.triangles_out);
+    report.add("changes", nlohmann::json{{"merged_vertices", r.merged_vertices},
+                                         {"repeated_vertex_faces", r.repeated_vertex_faces},
+                                         {"duplicate_faces", r.duplicate_faces},
+                                         {"reoriented_faces", r.reoriented_faces},
+                                         {"isolated_vertices", r.isolated_vertices}});
     report.add("multi_material", core::multi_material_to_json(materials, faces, mesh));
-    report.add("changed", false);
-    report.set_text(where + ": a clean multi-material surface, written unchanged\n");
+    report.add("changed", r.changes() > 0);
+    report.set_text(where + (r.changes() > 0
+                                 ? ": a multi-material surface, repaired (" + material_changes_text(r) + ")\n"
+                                 : ": a clean multi-material surface, written unchanged\n"));
     return;
   }
 
@@ -108,12 +144,13 @@ void run(const core::cli::Args& args, core::cli::Report& report) {
   report.add("is_clean", repair.after.is_clean());
   report.add("after", core::surface_check_to_json(repair.after));
   // Readable: counts in and out, the changes made (none listed when there were none), the verdict.
-  std::string text = where + ": " + std::to_string(repair.vertices_in) + " vertices, " + std::to_string(repair.triangles_in) +
-                     " triangles -> " + std::to_string(repair.vertices_out) + " vertices, " +
-                     std::to_string(repair.triangles_out) + " triangles\n";
+  std::string text = where + ": " + std::to_string(repair.vertices_in) + " vertices, " +
+                     std::to_string(repair.triangles_in) + " triangles -> " + std::to_string(repair.vertices_out) +
+                     " vertices, " + std::to_string(repair.triangles_out) + " triangles\n";
   for (const auto& [change, count] : report.json()["changes"].items())
     if (count.get<std::size_t>() > 0) text += "  " + change + ": " + count.dump() + "\n";
-  text += std::string("  result: ") + (repair.after.is_clean() ? "clean" : "not clean (" + repair.after.summary() + ")") + "\n";
+  text += std::string("  result: ") +
+          (repair.after.is_clean() ? "clean" : "not clean (" + repair.after.summary() + ")") + "\n";
   report.set_text(text);
   if (repair.after.is_clean()) {
     formats::write_surface(mesh, args.output(), {args.flag("ascii"), args.provenance()});

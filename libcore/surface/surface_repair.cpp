@@ -30,9 +30,13 @@ void join(std::vector<int>& parent, int a, int b) {
   a = find_root(parent, a);
   b = find_root(parent, b);
   if (a == b) return;
-  if (a < b) parent[static_cast<std::size_t>(b)] = a;
-  else parent[static_cast<std::size_t>(a)] = b;
+  if (a < b)
+    parent[static_cast<std::size_t>(b)] = a;
+  else
+    parent[static_cast<std::size_t>(a)] = b;
 }
+
+}  // namespace
 
 // Per vertex, the lowest vertex of its cluster: exact duplicates, and chains of vertices at most
 // `distance` apart (found through a grid of cells `distance` wide, sorted, so no hashing order).
@@ -48,12 +52,14 @@ std::vector<int> merge_representatives(const std::vector<Vec3>& points, double d
   };
   std::sort(order.begin(), order.end(), by_position);
   for (std::size_t i = 1; i < n; ++i)
-    if (points[static_cast<std::size_t>(order[i])] == points[static_cast<std::size_t>(order[i - 1])]) join(parent, order[i], order[i - 1]);
+    if (points[static_cast<std::size_t>(order[i])] == points[static_cast<std::size_t>(order[i - 1])])
+      join(parent, order[i], order[i - 1]);
 
   if (distance > 0) {
     using Cell = std::array<long long, 3>;
     auto cell_of = [distance](const Vec3& p) {
-      return Cell{static_cast<long long>(std::floor(p.x / distance)), static_cast<long long>(std::floor(p.y / distance)),
+      return Cell{static_cast<long long>(std::floor(p.x / distance)),
+                  static_cast<long long>(std::floor(p.y / distance)),
                   static_cast<long long>(std::floor(p.z / distance))};
     };
     std::vector<std::pair<Cell, int>> cells(n);
@@ -70,7 +76,8 @@ std::vector<int> merge_representatives(const std::vector<Vec3>& points, double d
             for (; it != cells.end() && it->first == key; ++it) {
               const int w = it->second;
               if (w <= static_cast<int>(v)) continue;
-              if (squared_norm(points[static_cast<std::size_t>(w)] - points[v]) <= limit) join(parent, static_cast<int>(v), w);
+              if (squared_norm(points[static_cast<std::size_t>(w)] - points[v]) <= limit)
+                join(parent, static_cast<int>(v), w);
             }
           }
     }
@@ -79,6 +86,8 @@ std::vector<int> merge_representatives(const std::vector<Vec3>& points, double d
   for (std::size_t v = 0; v < n; ++v) representative[v] = find_root(parent, static_cast<int>(v));
   return representative;
 }
+
+namespace {
 
 // Faces with a non-manifold edge and two free edges: dangling triangles.
 std::vector<char> find_fins(const SurfaceMesh& mesh) {
@@ -119,7 +128,8 @@ void keep_faces(SurfaceMesh& mesh, std::vector<int>& source, const std::vector<c
 
 // Values per output face from its input face; faces without one take the most frequent value of
 // their edge neighbours (ties: the smallest), spreading inward one ring per pass.
-std::vector<int> carry_labels(const std::vector<int>& input_labels, const std::vector<int>& source, const SurfaceMesh& mesh) {
+std::vector<int> carry_labels(const std::vector<int>& input_labels, const std::vector<int>& source,
+                              const SurfaceMesh& mesh) {
   constexpr int unknown = std::numeric_limits<int>::min();
   std::vector<int> labels(source.size(), unknown);
   for (std::size_t f = 0; f < source.size(); ++f)
@@ -136,7 +146,8 @@ std::vector<int> carry_labels(const std::vector<int>& input_labels, const std::v
         if (e < 0) continue;
         for (int h : topology.edge_half_edges(e)) {
           const int g = h / 3;
-          if (g != static_cast<int>(f) && previous[static_cast<std::size_t>(g)] != unknown) ++votes[previous[static_cast<std::size_t>(g)]];
+          if (g != static_cast<int>(f) && previous[static_cast<std::size_t>(g)] != unknown)
+            ++votes[previous[static_cast<std::size_t>(g)]];
         }
       }
       if (votes.empty()) continue;
@@ -157,7 +168,8 @@ std::vector<int> carry_labels(const std::vector<int>& input_labels, const std::v
 RepairReport repair_surface(SurfaceMesh& mesh, const RepairParams& params) {
   if (mesh.triangles.empty()) throw InputError("surface has no triangles");
   for (std::size_t v = 0; v < mesh.points.size(); ++v)
-    if (!is_finite(mesh.points[v])) throw InputError("vertex " + std::to_string(v) + " has a coordinate that is not finite");
+    if (!is_finite(mesh.points[v]))
+      throw InputError("vertex " + std::to_string(v) + " has a coordinate that is not finite");
   for (std::size_t f = 0; f < mesh.triangles.size(); ++f)
     for (int v : mesh.triangles[f])
       if (v < 0 || static_cast<std::size_t>(v) >= mesh.points.size())
@@ -171,7 +183,8 @@ RepairReport repair_surface(SurfaceMesh& mesh, const RepairParams& params) {
 
   // Step 1: merge.
   const std::vector<int> representative = merge_representatives(mesh.points, params.merge_distance);
-  for (std::size_t v = 0; v < representative.size(); ++v) report.merged_vertices += representative[v] != static_cast<int>(v);
+  for (std::size_t v = 0; v < representative.size(); ++v)
+    report.merged_vertices += representative[v] != static_cast<int>(v);
   for (auto& t : mesh.triangles)
     for (int& v : t) v = representative[static_cast<std::size_t>(v)];
 
@@ -259,8 +272,9 @@ RepairReport repair_surface(SurfaceMesh& mesh, const RepairParams& params) {
   };
   if (params.float_coordinates)
     for (Vec3& p : mesh.points)
-      if (fits_float(p)) p = {static_cast<double>(static_cast<float>(p.x)), static_cast<double>(static_cast<float>(p.y)),
-           static_cast<double>(static_cast<float>(p.z))};
+      if (fits_float(p))
+        p = {static_cast<double>(static_cast<float>(p.x)), static_cast<double>(static_cast<float>(p.y)),
+             static_cast<double>(static_cast<float>(p.z))};
 
   report.vertices_out = mesh.points.size();
   report.triangles_out = mesh.triangles.size();

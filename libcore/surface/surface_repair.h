@@ -32,11 +32,16 @@
 //! the value of a neighbour. Per-vertex `quality` cannot follow new vertices and is dropped.
 
 #include <cstddef>
+#include <vector>
 
 #include "libcore/surface/surface_check.h"
 #include "libcore/surface/surface_mesh.h"
 
 namespace core {
+
+//! \brief Per vertex, the lowest vertex of its cluster: exact duplicates, and chains of vertices at
+//!   most `distance` mm apart (step 1; 0 = exact duplicates only).
+std::vector<int> merge_representatives(const std::vector<Vec3>& points, double distance);
 
 struct RepairParams {
   double merge_distance = 0;  //!< mm: vertices this close are merged; 0 merges exact duplicates only
@@ -45,34 +50,35 @@ struct RepairParams {
   //! Round the result to float before the final check, as the PLY and VTK writers store it, so the
   //! check judges what will be written.
   bool float_coordinates = true;
-  int threads = 1;            //!< for the checks; the result does not depend on it
+  int threads = 1;  //!< for the checks; the result does not depend on it
 };
 
 struct RepairReport {
   std::size_t vertices_in = 0, triangles_in = 0, vertices_out = 0, triangles_out = 0;
-  std::size_t merged_vertices = 0;            //!< vertices merged into another (step 1)
-  std::size_t repeated_vertex_faces = 0;      //!< faces removed for repeating a vertex (step 2)
-  std::size_t duplicate_faces = 0;            //!< repeated faces removed (step 2)
-  std::size_t fin_faces = 0;                  //!< dangling faces removed from non-manifold edges (step 3)
-  std::size_t non_manifold_edges = 0;         //!< left after step 3, split in step 4
-  std::size_t non_manifold_vertices = 0;      //!< vertices added by splitting (step 4)
-  std::size_t reversed_faces = 0;             //!< output faces whose orientation differs from their input face's
-  std::size_t stitched_edges = 0;             //!< pairs of border halfedges stitched (step 5)
-  std::size_t degenerate_faces = 0;           //!< zero-area faces before step 6
-  std::size_t holes_filled = 0, hole_faces = 0;  //!< step 7: holes and the faces added to fill them
-  std::size_t holes_left = 0;                 //!< holes larger than max_hole_edges, or that could not be filled
-  std::size_t self_intersections_before = 0;  //!< intersecting pairs before step 8
-  std::size_t pmp_removed_faces = 0;          //!< step 8: faces PMP's removal took out (when kept)
-  std::size_t pmp_added_faces = 0;            //!< step 8: faces PMP's removal put in (when kept)
+  std::size_t merged_vertices = 0;                //!< vertices merged into another (step 1)
+  std::size_t repeated_vertex_faces = 0;          //!< faces removed for repeating a vertex (step 2)
+  std::size_t duplicate_faces = 0;                //!< repeated faces removed (step 2)
+  std::size_t fin_faces = 0;                      //!< dangling faces removed from non-manifold edges (step 3)
+  std::size_t non_manifold_edges = 0;             //!< left after step 3, split in step 4
+  std::size_t non_manifold_vertices = 0;          //!< vertices added by splitting (step 4)
+  std::size_t reversed_faces = 0;                 //!< output faces whose orientation differs from their input face's
+  std::size_t stitched_edges = 0;                 //!< pairs of border halfedges stitched (step 5)
+  std::size_t degenerate_faces = 0;               //!< zero-area faces before step 6
+  std::size_t holes_filled = 0, hole_faces = 0;   //!< step 7: holes and the faces added to fill them
+  std::size_t holes_left = 0;                     //!< holes larger than max_hole_edges, or that could not be filled
+  std::size_t self_intersections_before = 0;      //!< intersecting pairs before step 8
+  std::size_t pmp_removed_faces = 0;              //!< step 8: faces PMP's removal took out (when kept)
+  std::size_t pmp_added_faces = 0;                //!< step 8: faces PMP's removal put in (when kept)
   bool self_intersection_removal_undone = false;  //!< step 8: PMP's result removed too much and was undone
-  std::size_t refill_removed_faces = 0;       //!< step 8 fallback: faces removed around what PMP left
-  std::size_t refill_added_faces = 0;         //!< step 8 fallback: faces of the refilled holes
-  std::size_t refill_handles_removed = 0;     //!< step 8 fallback: handles a refill closed (a tunnel cut where it touched itself)
-  int refill_rings = -1;                      //!< step 8 fallback: rings around the pairs removed (-1: not used)
-  bool self_intersections_removed = false;    //!< step 8 ran and no intersection is left
-  std::size_t reoriented_shells = 0;          //!< shells turned inside out by step 9
-  std::size_t isolated_vertices = 0;          //!< unused vertices dropped (step 10), merged copies not counted
-  SurfaceCheck after;                         //!< the check of the result
+  std::size_t refill_removed_faces = 0;           //!< step 8 fallback: faces removed around what PMP left
+  std::size_t refill_added_faces = 0;             //!< step 8 fallback: faces of the refilled holes
+  std::size_t refill_handles_removed =
+      0;                  //!< step 8 fallback: handles a refill closed (a tunnel cut where it touched itself)
+  int refill_rings = -1;  //!< step 8 fallback: rings around the pairs removed (-1: not used)
+  bool self_intersections_removed = false;  //!< step 8 ran and no intersection is left
+  std::size_t reoriented_shells = 0;        //!< shells turned inside out by step 9
+  std::size_t isolated_vertices = 0;        //!< unused vertices dropped (step 10), merged copies not counted
+  SurfaceCheck after;                       //!< the check of the result
 };
 
 //! \brief Repairs `mesh` in place (steps above) and checks the result.

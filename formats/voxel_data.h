@@ -14,6 +14,7 @@
 
 #include "formats/volume_options.h"
 #include "libcore/geometry/vec3.h"
+#include "libcore/util/type_tag.h"
 #include "libcore/volume/dense_volume.h"
 #include "libcore/volume/volume.h"
 
@@ -26,39 +27,33 @@ std::size_t size_of(SampleType type);
 bool is_integer(SampleType type);
 const char* name_of(SampleType type);
 
-//! A C++ type as a value, for with_sample_type's callbacks.
-template <class T>
-struct SampleTag {
-  using type = T;
-};
-
-//! Calls f(SampleTag<T>{}) with the C++ type T of `type` (std::uint8_t ... double) and returns what f
+//! Calls f(core::TypeTag<T>{}) with the C++ type T of `type` (std::uint8_t ... double) and returns what f
 //! returns: the one place a sample type picks a template instance.
 template <class F>
 decltype(auto) with_sample_type(SampleType type, F&& f) {
   switch (type) {
     case SampleType::u8:
-      return f(SampleTag<std::uint8_t>{});
+      return f(core::TypeTag<std::uint8_t>{});
     case SampleType::i8:
-      return f(SampleTag<std::int8_t>{});
+      return f(core::TypeTag<std::int8_t>{});
     case SampleType::u16:
-      return f(SampleTag<std::uint16_t>{});
+      return f(core::TypeTag<std::uint16_t>{});
     case SampleType::i16:
-      return f(SampleTag<std::int16_t>{});
+      return f(core::TypeTag<std::int16_t>{});
     case SampleType::u32:
-      return f(SampleTag<std::uint32_t>{});
+      return f(core::TypeTag<std::uint32_t>{});
     case SampleType::i32:
-      return f(SampleTag<std::int32_t>{});
+      return f(core::TypeTag<std::int32_t>{});
     case SampleType::u64:
-      return f(SampleTag<std::uint64_t>{});
+      return f(core::TypeTag<std::uint64_t>{});
     case SampleType::i64:
-      return f(SampleTag<std::int64_t>{});
+      return f(core::TypeTag<std::int64_t>{});
     case SampleType::f32:
-      return f(SampleTag<float>{});
+      return f(core::TypeTag<float>{});
     case SampleType::f64:
       break;
   }
-  return f(SampleTag<double>{});
+  return f(core::TypeTag<double>{});
 }
 
 //! The type an image is stored in when its values are slope * s + intercept for every sample s a

@@ -10,6 +10,7 @@
 #include <optional>
 #include <string>
 
+#include "libcore/util/type_tag.h"
 #include "libcore/volume/volume.h"
 
 namespace core {
@@ -53,12 +54,6 @@ struct VdbAccess {
   static openvdb::math::Transform::Ptr transform_of(const GridGeometry& geometry);
 };
 
-//! A type as a value, for with_grid_type's callbacks.
-template <class T>
-struct TypeTag {
-  using type = T;
-};
-
 //! Calls f(TypeTag<GridT>{}) for the grid type that stores `type` and returns what f returns.
 template <class F>
 decltype(auto) with_grid_type(ValueType type, F&& f) {
@@ -82,38 +77,18 @@ decltype(auto) with_grid_type(ValueType type, F&& f) {
 template <class F>
 decltype(auto) with_grid(const Volume& volume, F&& f) {
   const openvdb::GridBase::ConstPtr grid = VdbAccess::grid(volume);
-  switch (volume.value_type()) {
-    case ValueType::int32:
-      return f(*openvdb::GridBase::constGrid<openvdb::Int32Grid>(grid));
-    case ValueType::int16:
-      return f(*openvdb::GridBase::constGrid<Int16Grid>(grid));
-    case ValueType::uint16:
-      return f(*openvdb::GridBase::constGrid<UInt16Grid>(grid));
-    case ValueType::uint8:
-      return f(*openvdb::GridBase::constGrid<UInt8Grid>(grid));
-    case ValueType::float32:
-      break;
-  }
-  return f(*openvdb::GridBase::constGrid<openvdb::FloatGrid>(grid));
+  return with_grid_type(volume.value_type(), [&](auto tag) -> decltype(auto) {
+    return f(*openvdb::GridBase::constGrid<typename decltype(tag)::type>(grid));
+  });
 }
 
 //! The same for a mutable volume: f gets a non-const grid.
 template <class F>
 decltype(auto) with_grid(Volume& volume, F&& f) {
   const openvdb::GridBase::Ptr grid = VdbAccess::grid(volume);
-  switch (volume.value_type()) {
-    case ValueType::int32:
-      return f(*openvdb::GridBase::grid<openvdb::Int32Grid>(grid));
-    case ValueType::int16:
-      return f(*openvdb::GridBase::grid<Int16Grid>(grid));
-    case ValueType::uint16:
-      return f(*openvdb::GridBase::grid<UInt16Grid>(grid));
-    case ValueType::uint8:
-      return f(*openvdb::GridBase::grid<UInt8Grid>(grid));
-    case ValueType::float32:
-      break;
-  }
-  return f(*openvdb::GridBase::grid<openvdb::FloatGrid>(grid));
+  return with_grid_type(volume.value_type(), [&](auto tag) -> decltype(auto) {
+    return f(*openvdb::GridBase::grid<typename decltype(tag)::type>(grid));
+  });
 }
 
 }  // namespace core

@@ -10,6 +10,7 @@
 #include <type_traits>
 
 #include "libcore/errors.h"
+#include "libcore/util/loader_pages.h"
 #include "libcore/volume/vdb_access.h"
 
 namespace core {
@@ -96,6 +97,9 @@ void ensure_openvdb() {
     if (!Int16Grid::isRegistered()) Int16Grid::registerGrid();
     if (!UInt16Grid::isRegistered()) UInt16Grid::registerGrid();
     if (!UInt8Grid::isRegistered()) UInt8Grid::registerGrid();
+    // libopenvdb's 22 MB symbol-name table was read to bind it and is not needed again: without this
+    // it stays resident beside every volume (a sixth of a 512x512x400 CT's int16 grid).
+    release_loader_pages();
   });
 }
 

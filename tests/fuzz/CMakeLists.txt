@@ -13,7 +13,7 @@ configure_file(${PROJECT_SOURCE_DIR}/libcore/version.h.in ${CMAKE_CURRENT_BINARY
                @ONLY)
 
 # The parsers (formats/) and the libcore files they need: errors, logging, atomic outputs, the
-# sparse volume the .vdb reader builds.
+# sparse volume the .vdb reader builds (and the loader pages it gives back).
 # The readers are listed, not globbed: formats/ also holds writers and pages that need more of libcore.
 set(MEDMESH_FUZZ_FORMATS)
 foreach(name ply tetgen vtk_legacy vtu metaimage nifti nrrd dicom dicom_check dicom_list vdb vdb_check voxel_data header_text fem_tables)
@@ -24,6 +24,7 @@ add_library(medmesh_fuzz_parsers STATIC
   ${PROJECT_SOURCE_DIR}/libcore/fem/fe_model.cpp
   ${PROJECT_SOURCE_DIR}/libcore/io/atomic_output.cpp
   ${PROJECT_SOURCE_DIR}/libcore/io/log.cpp
+  ${PROJECT_SOURCE_DIR}/libcore/util/loader_pages.cpp
   ${PROJECT_SOURCE_DIR}/libcore/volume/volume.cpp
   ${PROJECT_SOURCE_DIR}/libcore/volume/volume_blocks.cpp
   ${PROJECT_SOURCE_DIR}/libcore/volume/dense_block.cpp

@@ -59,7 +59,8 @@ core::cli::Spec spec() {
             "to be clean, e.g. by surfcheck; TetGen then reports what it finds")
       .flag("no-retry",
             "fail when TetGen fails, instead of trying again with 'M', a tiny perturbation of the "
-            "points (1e-6 of the bounding box), 'Y', then all three")
+            "points (1e-6 of the bounding box), 'Y', then all three; and refuse a self-intersecting surface "
+            "instead of repairing it where it intersects")
       .flag("no-vtk", "do not write OUT.vtk")
       .flag("ascii", "write OUT.vtk as ASCII instead of binary")
       .example("surf2tet spleen.ply -o spleen.1")
@@ -76,6 +77,9 @@ struct Prepared {
   std::vector<core::MaterialPair> material_pairs;  // of a multi-material surface: its faces' labels by marker
   std::optional<core::MaterialCheck> material_check;
   std::size_t hole_seeds = 0;
+  //! A triangle surface not checked (--no-check) and seeded here: kept, to be checked and repaired
+  //! if TetGen finds it intersecting itself.
+  std::optional<core::SurfaceMesh> unchecked_surface;
 };
 
 // A multi-material surface: checked by the materials' rules, one seed per
@@ -114,6 +118,69 @@ nlohmann::json repair_summary(const core::RepairReport& r) {
           {"holes_filled", r.holes_filled},
           {"self_intersections_before", r.self_intersections_before},
           {"triangles_out", r.triangles_out}};
+}
+
+// The PLC's facets become the repaired triangles; its own seeds stay.
+void replace_facets(core::Plc& plc, const core::SurfaceMesh& surface) {
+  core::Plc repaired = core::surface_to_plc(surface, core::ShellNesting{}, {}).plc;
+  plc.points = std::move(repaired.points);
+  plc.facets = std::move(repaired.facets);
+  plc.has_facet_markers = repaired.has_facet_markers;
+  plc.point_marker.clear();
+  plc.point_attributes.clear();
+  plc.n_point_attributes = 0;
+}
+
+// A surface whose one defect is that it intersects itself (quadric decimation folds a thin part
+// over; TetGen would refuse it) is repaired where it intersects: surfrepair's self-intersection
+// removal, which takes out the faces around each cluster of intersecting pairs and refills the
+// hole, and nothing else (no merging beyond exact duplicates, no hole filling). The repaired
+// surface must then pass the whole check. Returns why it could not be repaired ("" when it was).
+std::string repair_intersections(core::SurfaceMesh& surface, const std::string& name, const std::string& what,
+                                 int threads, core::cli::Report& report) {
+  core::RepairParams params;
+  params.max_hole_edges = 0;
+  params.float_coordinates = false;  // TetGen takes doubles
+  params.threads = threads;
+  core::SurfaceMesh repaired = surface;
+  const core::RepairReport r = core::repair_surface(repaired, params);
+  if (r.after.self_intersecting_pairs > 0)
+    return "a local repair could not remove them (" + std::to_string(r.after.self_intersecting_pairs) + " pairs left)";
+  try {
+    core::require_meshable_surface(repaired, name, threads);
+  } catch (const core::Error& error) {
+    return std::string("the local repair left another defect: ") + error.what();
+  }
+  const std::size_t removed = r.pmp_removed_faces + r.refill_removed_faces + r.repeated_vertex_faces +
+                              r.duplicate_faces + r.fin_faces + r.degenerate_faces;
+  const std::size_t added = r.pmp_added_faces + r.refill_added_faces;
+  report.add("self_intersection_repair", nlohmann::json{{"pairs_before", r.self_intersections_before},
+                                                        {"removed_faces", removed},
+                                                        {"added_faces", added},
+                                                        {"rings", r.refill_rings},
+                                                        {"triangles_in", r.triangles_in},
+                                                        {"triangles_out", r.triangles_out},
+                                                        {"handles_removed", r.refill_handles_removed}});
+  core::log::warn(what + "; repaired there (" + std::to_string(removed) + " faces removed, " + std::to_string(added) +
+                  " added) and meshed (" + name + ")");
+  surface = std::move(repaired);
+  return {};
+}
+
+// Hole and region seeds from the surface's shells: the PLC of a PLY, the seeds of a .poly/.smesh.
+void seed(const core::cli::Args& args, const std::string& name, const core::SurfaceMesh& surface, Prepared& prepared) {
+  prepared.nesting = core::nest_shells(surface, name);
+  core::SurfacePlcOptions options;
+  options.with_regions = args.flag("regions");
+  options.fill_cavities = args.flag("fill-cavities");
+  core::SurfacePlc seeded = core::surface_to_plc(surface, *prepared.nesting, options);
+  prepared.region_volumes = std::move(seeded.region_volume);
+  if (prepared.is_ply) {
+    prepared.plc = std::move(seeded.plc);
+  } else {
+    prepared.plc.holes = std::move(seeded.plc.holes);
+    prepared.plc.regions = std::move(seeded.plc.regions);
+  }
 }
 
 // Reads the input; repairs, checks and seeds a triangle surface. A PLC file that brings its own
@@ -158,40 +225,55 @@ Prepared prepare(const core::cli::Args& args, const std::string& name, nlohmann:
     repair.float_coordinates = false;  // TetGen takes doubles: no need to round as a PLY would
     repair.threads = args.threads();
     report.add("repair", repair_summary(core::repair_surface(*surface, repair)));
-    if (!prepared.is_ply) {  // the PLC's facets become the repaired triangles; its own seeds stay
-      core::Plc repaired = core::surface_to_plc(*surface, core::ShellNesting{}, {}).plc;
-      plc.points = std::move(repaired.points);
-      plc.facets = std::move(repaired.facets);
-      plc.has_facet_markers = repaired.has_facet_markers;
-      plc.point_marker.clear();
-      plc.point_attributes.clear();
-      plc.n_point_attributes = 0;
-    }
+    if (!prepared.is_ply) replace_facets(plc, *surface);
     timing["repair"] = core::seconds_since(start);
   }
   if (!args.flag("no-check")) {
     start = std::chrono::steady_clock::now();
-    core::require_meshable_surface(*surface, name, args.threads());
+    try {
+      core::require_meshable_surface(*surface, name, args.threads());
+    } catch (const core::ProcessingError& error) {  // it intersects itself: the other defects are InputErrors
+      // --repair already ran the same removal on the whole surface: what it left stays.
+      if (args.flag("no-retry") || args.flag("repair")) throw;
+      if (const std::string why = repair_intersections(*surface, name, error.what(), args.threads(), report);
+          !why.empty())
+        throw core::ProcessingError(error.what() + ("; " + why), {name});
+      if (!prepared.is_ply) replace_facets(plc, *surface);
+    }
     timing["check"] = core::seconds_since(start);
   }
 
   const bool has_own_seeds = !prepared.is_ply && (!plc.holes.empty() || !plc.regions.empty());
   if (has_own_seeds) return prepared;
   start = std::chrono::steady_clock::now();
-  prepared.nesting = core::nest_shells(*surface, name);
-  core::SurfacePlcOptions options;
-  options.with_regions = args.flag("regions");
-  options.fill_cavities = args.flag("fill-cavities");
-  core::SurfacePlc seeded = core::surface_to_plc(*surface, *prepared.nesting, options);
-  prepared.region_volumes = std::move(seeded.region_volume);
-  if (prepared.is_ply) {
-    plc = std::move(seeded.plc);
-  } else {
-    plc.holes = std::move(seeded.plc.holes);
-    plc.regions = std::move(seeded.plc.regions);
-  }
+  seed(args, name, *surface, prepared);
   timing["shells"] = core::seconds_since(start);
+  if (prepared.is_ply && args.flag("no-check")) prepared.unchecked_surface = std::move(surface);
   return prepared;
+}
+
+// TetGen's verdict on a surface surf2tet did not check: when it finds the surface intersecting
+// itself, the check finds where, the repair mends it there, and the tries start again.
+core::TetgenResult tetrahedralize_or_repair(const core::cli::Args& args, const std::string& name, Prepared& prepared,
+                                            const core::TetgenParams& params, core::cli::Report& report) {
+  try {
+    return core::tetrahedralize(prepared.plc, params, name);
+  } catch (const core::TetgenFailure& failure) {
+    if (!prepared.unchecked_surface || !params.is_retried || !failure.found_self_intersection()) throw;
+    core::SurfaceMesh& surface = *prepared.unchecked_surface;
+    try {
+      core::require_meshable_surface(surface, name, args.threads());  // another defect is its error
+    } catch (const core::ProcessingError& intersections) {
+      if (const std::string why = repair_intersections(surface, name, intersections.what(), args.threads(), report);
+          !why.empty())
+        throw core::ProcessingError(failure.what() + ("; " + std::string(intersections.what())) + "; " + why, {name});
+      seed(args, name, surface, prepared);
+      core::TetgenResult result = core::tetrahedralize(prepared.plc, params, name);
+      result.failed_attempts.insert(result.failed_attempts.begin(), failure.attempts.begin(), failure.attempts.end());
+      return result;
+    }
+    throw;  // the exact check finds no intersection: TetGen's failure stands
+  }
 }
 
 core::TetgenParams tetgen_params(const core::cli::Args& args) {
@@ -241,7 +323,8 @@ nlohmann::json write_outputs(const core::cli::Args& args, const core::TetMesh& m
 void report_retries(const core::TetgenResult& result, const std::string& name, core::cli::Report& report) {
   nlohmann::json attempts = nlohmann::json::array();
   for (const auto& a : result.failed_attempts)
-    attempts.push_back({{"switches", a.switches}, {"perturbation", a.perturbation}, {"failure", a.failure}});
+    attempts.push_back(
+        {{"switches", a.switches}, {"perturbation", a.perturbation}, {"failure", a.failure}, {"code", a.code}});
   attempts.push_back({{"switches", result.switches}, {"perturbation", result.perturbation}});
   report.add("tetgen_attempts", attempts);
   if (result.failed_attempts.empty()) return;
@@ -256,11 +339,11 @@ void run(const core::cli::Args& args, core::cli::Report& report) {
   const std::string name = args.input() == "-" ? "stdin" : args.input();
   const formats::MesherOutput out = formats::mesher_output(args.output());
   nlohmann::json timing;
-  const Prepared prepared = prepare(args, name, timing, report);
+  Prepared prepared = prepare(args, name, timing, report);
   core::TetgenParams params = tetgen_params(args);
   // A multi-material mesh always has regions inside: they orient and check its faces.
   params.with_regions = params.with_regions || prepared.material_check.has_value();
-  core::TetgenResult result = core::tetrahedralize(prepared.plc, params, name);
+  core::TetgenResult result = tetrahedralize_or_repair(args, name, prepared, params, report);
   timing["tetgen"] = result.seconds;
   report_retries(result, name, report);
   std::optional<core::MaterialFaces> material_faces;  // labels and orientation as vol2tet's

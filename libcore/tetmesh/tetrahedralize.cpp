@@ -501,6 +501,7 @@ TetgenResult tetrahedralize(const Plc& plc, const TetgenParams& params, const st
     result.peak_memory_bytes = std::max(result.peak_memory_bytes, run.peak_memory_bytes);
     if (run.failure != 0) {
       attempt.failure = failure_words(run);
+      attempt.code = run.failure;
       result.failed_attempts.push_back(attempt);
       if (is_worth_retrying(run.failure)) continue;
       break;
@@ -518,7 +519,11 @@ TetgenResult tetrahedralize(const Plc& plc, const TetgenParams& params, const st
   if (result.failed_attempts.size() > 1)
     message += "; " + std::to_string(result.failed_attempts.size() - 1) +
                " other tries (other switches, a tiny perturbation of the points) failed too";
-  throw ProcessingError(message, {name});
+  throw TetgenFailure(message, {name}, std::move(result.failed_attempts));
+}
+
+bool TetgenFailure::found_self_intersection() const {
+  return std::any_of(attempts.begin(), attempts.end(), [](const TetgenAttempt& a) { return a.code == 3; });
 }
 
 }  // namespace core

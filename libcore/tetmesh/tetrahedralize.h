@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "libcore/errors.h"
 #include "libcore/tetmesh/plc.h"
 #include "libcore/tetmesh/tet_mesh.h"
 #include "libcore/tetmesh/tetgen_switches.h"
@@ -40,6 +41,18 @@ struct TetgenAttempt {
   std::string switches;
   double perturbation = 0;  //!< mm, the largest move along an axis
   std::string failure;      //!< why it failed, in words; empty for the one that succeeded
+  //! TetGen's error code (3: the surface intersects itself, ... see tetgen_error_words), or minus
+  //! the signal its process died of (an assertion: SIGABRT); 0 for the one that succeeded
+  int code = 0;
+};
+
+//! TetGen failed every try: the message is the first try's reason; `attempts` has them all.
+struct TetgenFailure : ProcessingError {
+  TetgenFailure(const std::string& what, Location where, std::vector<TetgenAttempt> tries)
+      : ProcessingError(what, std::move(where)), attempts(std::move(tries)) {}
+  //! Whether a try found the surface intersecting itself (TetGen's code 3).
+  bool found_self_intersection() const;
+  std::vector<TetgenAttempt> attempts;
 };
 
 //! The perturbation tried, as a fraction of the PLC's bounding-box diagonal: far above TetGen's
@@ -67,7 +80,8 @@ struct TetgenResult {
 //! \param name names the input in error messages
 //! \throw UsageError as tetgen_switches()
 //! \throw InputError when the PLC has no points, no facets, or a facet with an empty polygon
-//! \throw ProcessingError when TetGen fails every try, with its first reason ("a self-intersection was detected",
+//! \throw TetgenFailure (a ProcessingError) when TetGen fails every try, with its first reason ("a self-intersection
+//! was detected",
 //!   "two very close input facets were detected", ...) and TetGen's own error line when it printed
 //!   one, or when it makes no tetrahedra
 //! \bug TetGen 1.5.0's terminatetetgen() frees the mesh before throwing, and the mesh's destructor

@@ -37,11 +37,14 @@ open("inverted.ply", "w").write("\n".join(out) + "\n")
 PY
 expect_failure 2 '^surf2tet: error: shell 0 \(faces from 0\) is inside out.*\(inverted\.ply\)$' surf2tet inverted.ply -o out
 
-# processing (3): the mesher would reject a self-intersecting surface; the faces are named first
-expect_failure 3 '^surf2tet: error: surface intersects itself: [0-9]+ pairs of faces intersect: faces [0-9]+ and [0-9]+ at \(.*\).*\(crossed\.ply\)$' \
+# processing (3): the mesher would reject a self-intersecting surface that a local repair cannot
+# mend (two cubes through each other); the faces are named first
+expect_failure 3 '^surf2tet: error: surface intersects itself: [0-9]+ pairs of faces intersect: faces [0-9]+ and [0-9]+ at \(.*\).*; a local repair could not remove them \([0-9]+ pairs left\) \(crossed\.ply\)$' \
   surf2tet crossed.ply -o out
-# without the check, TetGen's own failure comes back in words
-expect_failure 3 '^surf2tet: error: tetgen failed: a self-intersection of the input surface was detected; 4 other tries \(other switches, a tiny perturbation of the points\) failed too \(crossed\.ply\)$' \
+expect_failure 3 '^surf2tet: error: surface intersects itself: [0-9]+ pairs of faces intersect: faces [0-9]+ and [0-9]+ at \(.*\); \.\.\. \(crossed\.ply\)$' \
+  surf2tet crossed.ply -o out --no-retry
+# without the check, TetGen's own failure comes back in words, then the check's and the repair's
+expect_failure 3 '^surf2tet: error: tetgen failed: a self-intersection of the input surface was detected; 4 other tries \(other switches, a tiny perturbation of the points\) failed too; surface intersects itself: [0-9]+ pairs .*; a local repair could not remove them \([0-9]+ pairs left\) \(crossed\.ply\)$' \
   surf2tet crossed.ply -o out --no-check
 expect_failure 3 '^surf2tet: error: tetgen failed: a self-intersection of the input surface was detected \(crossed\.ply\)$' \
   surf2tet crossed.ply -o out --no-check --no-retry

@@ -328,19 +328,17 @@ class Walker {
 };
 
 // The file meta group (explicit VR little endian): where the data set starts and its transfer syntax.
-std::uint64_t meta_group(std::ifstream& in, std::uint64_t at, std::uint64_t size, std::string& syntax) {
+std::uint64_t meta_group(Source& in, std::uint64_t at, std::uint64_t size, std::string& syntax) {
   while (size - at >= 8) {
     unsigned char b[12];
-    in.clear();
-    in.seekg(static_cast<std::streamoff>(at));
-    in.read(reinterpret_cast<char*>(b), 8);
-    if (in.gcount() != 8 || (b[0] | b[1] << 8) != 0x0002) break;
+    in.read(at, b, 8);
+    if ((b[0] | b[1] << 8) != 0x0002) break;
     const char vr[2] = {static_cast<char>(b[4]), static_cast<char>(b[5])};
     if (!is_vr(vr)) throw Misfit{at, "a file meta element has no valid VR"};
     std::uint64_t length = b[6] | b[7] << 8, head = 8;
     if (is_long_vr(vr)) {
-      in.read(reinterpret_cast<char*>(b + 8), 4);
-      if (in.gcount() != 4) throw Misfit{at, "the file ends inside a file meta element"};
+      if (size - at < 12) throw Misfit{at, "the file ends inside a file meta element"};
+      in.read(at + 8, b + 8, 4);
       length = std::uint64_t{b[8]} | std::uint64_t{b[9]} << 8 | std::uint64_t{b[10]} << 16 | std::uint64_t{b[11]} << 24;
       head = 12;
     }
@@ -350,7 +348,7 @@ std::uint64_t meta_group(std::ifstream& in, std::uint64_t at, std::uint64_t size
                            " are left in the file"};
     if (b[2] == 0x10 && b[3] == 0 && length < 80) {  // (0002,0010) TransferSyntaxUID
       syntax.assign(static_cast<std::size_t>(length), '\0');
-      in.read(&syntax[0], static_cast<std::streamsize>(length));
+      in.read(at + head, reinterpret_cast<unsigned char*>(&syntax[0]), static_cast<std::size_t>(length));
       while (!syntax.empty() && (syntax.back() == '\0' || syntax.back() == ' ')) syntax.pop_back();
     }
     at += head + length;
@@ -359,13 +357,11 @@ std::uint64_t meta_group(std::ifstream& in, std::uint64_t at, std::uint64_t size
 }
 
 // ACR-NEMA files have no meta group: the first element tells the encoding.
-Encoding guess_encoding(std::ifstream& in, std::uint64_t at, std::uint64_t size) {
+Encoding guess_encoding(Source& in, std::uint64_t at, std::uint64_t size) {
   Encoding e{false, false};
   if (size - at < 8) return e;
   unsigned char b[8];
-  in.clear();
-  in.seekg(static_cast<std::streamoff>(at));
-  in.read(reinterpret_cast<char*>(b), 8);
+  in.read(at, b, 8);
   e.is_big = b[0] == 0 && b[1] != 0;  // group 0x0008 written big endian
   const char vr[2] = {static_cast<char>(b[4]), static_cast<char>(b[5])};
   e.is_explicit = is_vr(vr);
@@ -393,14 +389,17 @@ void check_dicom_structure(const std::string& path) {
   std::ifstream in(path, std::ios::binary | std::ios::ate);
   if (!in) throw core::InputError("cannot open file", {path});
   const auto size = static_cast<std::uint64_t>(in.tellg());
+  // One block read serves the preamble, the meta group and the first elements (a seek and a read
+  // per meta element were most of the check's cost on a small file).
+  FileSource file(in);
   std::uint64_t at = 0;
   std::string syntax;
   try {
-    char magic[4] = {};
-    in.seekg(128);
-    if (size >= 132 && in.read(magic, 4) && std::memcmp(magic, "DICM", 4) == 0) at = 132;
+    unsigned char magic[4] = {};
+    if (size >= 132) file.read(128, magic, 4);
+    if (size >= 132 && std::memcmp(magic, "DICM", 4) == 0) at = 132;
     const std::uint64_t meta_at = at;
-    at = meta_group(in, at, size, syntax);
+    at = meta_group(file, at, size, syntax);
     if (at == size)
       throw Misfit{at, at > meta_at ? "the file ends after its file meta group" : "the file holds no data set"};
   } catch (const Misfit& misfit) {
@@ -408,9 +407,8 @@ void check_dicom_structure(const std::string& path) {
                            core::Location::at_byte(path, static_cast<std::int64_t>(misfit.at)));
   }
   if (syntax == "1.2.840.10008.1.2.1.99") return check_deflated_data_set(in, at, path);
-  Encoding encoding = guess_encoding(in, at, size);
+  Encoding encoding = guess_encoding(file, at, size);
   if (!syntax.empty()) encoding = {syntax != "1.2.840.10008.1.2", syntax == "1.2.840.10008.1.2.2"};
-  FileSource file(in);
   try {
     Walker(file, size, encoding).data_set(at, size, 0, false);
   } catch (const Misfit& misfit) {

@@ -3,6 +3,7 @@
 #include <openvdb/io/Stream.h>
 #include <openvdb/openvdb.h>
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -283,7 +284,10 @@ core::Volume read_vdb(std::istream& in, const std::string& name) {
     throw core::InputError("not a VDB file (no OpenVDB magic number)", {name});
   // io::Stream reads the header itself: hand it the magic again, then the rest of the stream.
   std::string bytes(reinterpret_cast<const char*>(head), sizeof head);
-  bytes.append(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  // In blocks: an istreambuf_iterator appends a character at a time.
+  std::array<char, 1 << 16> block;
+  while (in.read(block.data(), static_cast<std::streamsize>(block.size())) || in.gcount() > 0)
+    bytes.append(block.data(), static_cast<std::size_t>(in.gcount()));
   const bool is_medmesh_file = has_content_uuid(bytes);
   if (is_medmesh_file) check_content_uuid(bytes, name);
   detail::check_vdb_stream(bytes, name, /*is_decompressed=*/!is_medmesh_file,

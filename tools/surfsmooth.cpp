@@ -14,6 +14,7 @@
 #include "libcore/cli/tool_main.h"
 #include "libcore/errors.h"
 #include "libcore/io/log.h"
+#include "libcore/surface/edge_length.h"
 #include "libcore/surface/intersection_guard.h"
 #include "libcore/surface/material_check.h"
 #include "libcore/surface/smooth.h"
@@ -90,15 +91,6 @@ std::map<std::int32_t, double> voxel_volumes(const std::string& path) {
     volumes[m["label"].get<std::int32_t>()] = volume;
   }
   return volumes;
-}
-
-double mean_edge_length(const core::SurfaceMesh& mesh) {
-  double sum = 0;
-  for (const auto& t : mesh.triangles)
-    for (int i = 0; i < 3; ++i)
-      sum += norm(mesh.points[static_cast<std::size_t>(t[static_cast<std::size_t>(i)])] -
-                  mesh.points[static_cast<std::size_t>(t[static_cast<std::size_t>((i + 1) % 3)])]);
-  return mesh.triangles.empty() ? 0 : sum / (3.0 * static_cast<double>(mesh.triangles.size()));
 }
 
 // Options that mean something for one method only: giving them to another is a mistake worth an error.
@@ -197,7 +189,7 @@ void run(const core::cli::Args& args, core::cli::Report& report) {
   // The offsets stay below half an edge: beyond, faces would fold over their neighbours.
   std::optional<core::VolumeRestoreResult> restored;
   if (target_volumes)
-    restored = core::restore_material_volumes(mesh, *target_volumes, 0.5 * mean_edge_length(mesh),
+    restored = core::restore_material_volumes(mesh, *target_volumes, 0.5 * core::mean_edge_length(mesh),
                                               materials_before->is_junction_corner);
   std::optional<core::IntersectionGuard> guard;
   if (materials_before) guard = core::restore_intersecting(mesh, points_before, params.threads);

@@ -5,6 +5,7 @@
 #include <future>
 #include <set>
 
+#include "libcore/surface/edge_length.h"
 #include "libcore/surface/self_intersections.h"
 
 namespace core {
@@ -37,15 +38,6 @@ namespace {
 // Pairs of faces by their corners, so that pairs of two meshes with the same faces compare.
 std::set<std::array<int, 2>> as_set(const std::vector<std::array<int, 2>>& pairs) {
   return std::set<std::array<int, 2>>(pairs.begin(), pairs.end());
-}
-
-double mean_edge(const SurfaceMesh& mesh) {
-  double sum = 0;
-  for (const auto& t : mesh.triangles)
-    for (int i = 0; i < 3; ++i)
-      sum += norm(mesh.points[static_cast<std::size_t>(t[static_cast<std::size_t>(i)])] -
-                  mesh.points[static_cast<std::size_t>(t[static_cast<std::size_t>((i + 1) % 3)])]);
-  return mesh.triangles.empty() ? 0 : sum / (3.0 * static_cast<double>(mesh.triangles.size()));
 }
 
 }  // namespace
@@ -118,7 +110,7 @@ IntersectionGuard decimate_without_intersections(SurfaceMesh& mesh, const Decima
                              [&input, threads] { return intersecting_face_pairs(input, threads - 1).size(); });
   else
     guard.input_pairs = intersecting_face_pairs(input, 1).size();
-  const double step = 2 * mean_edge(input);
+  const double step = 2 * mean_edge_length(input);
   DecimateParams locked = params;
   locked.locked.assign(input.points.size(), 0);
   for (std::size_t v = 0; v < params.locked.size() && v < input.points.size(); ++v) locked.locked[v] = params.locked[v];

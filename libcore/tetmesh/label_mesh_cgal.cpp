@@ -27,6 +27,7 @@
 
 #include "libcore/errors.h"
 #include "libcore/surface/closest_point.h"
+#include "libcore/tetmesh/label_stages/block_index.h"
 #include "libcore/tetmesh/label_stages/label_function.h"
 #include "libcore/util/seconds_since.h"
 
@@ -61,12 +62,6 @@ using namespace mesh3;
 
 namespace {
 
-std::size_t voxel_offset(const LabelBlock& block, int i, int j, int k) {
-  return static_cast<std::size_t>(i) +
-         static_cast<std::size_t>(block.size[0]) *
-             (static_cast<std::size_t>(j) + static_cast<std::size_t>(block.size[1]) * static_cast<std::size_t>(k));
-}
-
 // A size that is finer where the block marks thin parts, at the voxel nearest to the point.
 struct SizeField {
   const LabelBlock* block;
@@ -90,7 +85,7 @@ struct SizeField {
       const double u = std::round(CGAL::to_double(p[a]) / block->spacing[static_cast<std::size_t>(a)]);
       ijk[a] = static_cast<int>(std::min(std::max(u, 0.0), double(block->size[static_cast<std::size_t>(a)] - 1)));
     }
-    const std::size_t at = voxel_offset(*block, ijk[0], ijk[1], ijk[2]);
+    const std::size_t at = label_stages::offset_of(block->size, ijk[0], ijk[1], ijk[2]);
     if (!block->is_fine.empty() && block->is_fine[at] != 0) return std::min(size, fine);
     if (is_graded) size = std::min(max_factor * size, size + grading * block->depth[at]);
     return size;
@@ -291,7 +286,7 @@ class VoxelCheck {
       for (int k = lo[2]; k <= hi[2]; ++k)
         for (int j = lo[1]; j <= hi[1]; ++j)
           for (int i = lo[0]; i <= hi[0]; ++i) {
-            const std::size_t n = voxel_offset(block_, i, j, k);
+            const std::size_t n = label_stages::offset_of(block_.size, i, j, k);
             is_changed_[n] = 1;
             meshed_[n] = -1;
           }

@@ -6,15 +6,11 @@
 #include <cmath>
 #include <cstddef>
 
+#include "libcore/tetmesh/label_stages/block_index.h"
+
 namespace core::detail {
 
 namespace {
-
-std::size_t voxel_offset(const LabelBlock& block, int i, int j, int k) {
-  return static_cast<std::size_t>(i) +
-         static_cast<std::size_t>(block.size[0]) *
-             (static_cast<std::size_t>(j) + static_cast<std::size_t>(block.size[1]) * static_cast<std::size_t>(k));
-}
 
 // Strength by number of convex edges (only 0, 1, 2, 3, 4, 5, 8 and 12 occur). Fitted on the exact
 // volume the function encloses (sampled 12^3-16^3 per cell) around: a lone voxel, 1x1 and 2x2 rods
@@ -44,7 +40,7 @@ int subdomain_at(const LabelBlock& block, const Vec3& local) {
   int n = 0;
   for (int corner = 0; corner < 8; ++corner) {
     const int di = corner & 1, dj = (corner >> 1) & 1, dk = (corner >> 2) & 1;
-    const std::size_t at = voxel_offset(block, base[0] + di, base[1] + dj, base[2] + dk);
+    const std::size_t at = label_stages::offset_of(block.size, base[0] + di, base[1] + dj, base[2] + dk);
     const int label = block.subdomain[at];
     double w = (di ? frac[0] : 1 - frac[0]) * (dj ? frac[1] : 1 - frac[1]) * (dk ? frac[2] : 1 - frac[2]);
     if (is_weighted && block.strength[at] != 0) w *= strength_of(block.strength[at], block.strength_gain);

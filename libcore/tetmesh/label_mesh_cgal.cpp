@@ -118,6 +118,18 @@ std::vector<Kernel::Vector_3> ray_directions(unsigned seed) {
   return out;
 }
 
+// Whether a surface vertex of the complex lies closer than `spacing` to `point`. Points that close
+// to one already inserted (rays of nearby seeds meeting the surface at nearly the same place, probe
+// points beside each other) would make tiny edges that the radius-edge criterion then refines
+// around, multiplying the tets.
+bool has_surface_vertex_within(const C3t3& c3t3, const Point& point, double spacing) {
+  const Triangulation& tr = c3t3.triangulation();
+  if (!(spacing > 0) || tr.dimension() != 3) return false;
+  const Triangulation::Vertex_handle near = tr.nearest_power_vertex(point);
+  return near != Triangulation::Vertex_handle() && !tr.is_infinite(near) && c3t3.in_dimension(near) < 3 &&
+         CGAL::squared_distance(tr.geom_traits().construct_point_3_object()(tr.point(near)), point) < spacing * spacing;
+}
+
 // Inserts `point` (on the surface patch `index`) as a surface vertex, unless a vertex lies closer
 // than `min_spacing` or the point would be hidden. CGAL's own insertion of initial points, as in
 // initialize_triangulation_from_labeled_image (Mesh_3 5.5).
@@ -127,15 +139,7 @@ bool insert_surface_point(C3t3& c3t3, const Point& point, const Domain::Index& i
   const auto cp = tr.geom_traits().construct_point_3_object();
   const auto cwp = tr.geom_traits().construct_weighted_point_3_object();
   const Triangulation::Weighted_point wp = cwp(point);
-  // Points closer than the spacing to one already inserted (rays of nearby seeds meeting the
-  // surface at nearly the same place) would make tiny edges that the radius-edge criterion
-  // then refines around, multiplying the tets.
-  if (min_spacing > 0 && tr.dimension() == 3) {
-    const Triangulation::Vertex_handle near = tr.nearest_power_vertex(point);
-    if (near != Triangulation::Vertex_handle() && !tr.is_infinite(near) && c3t3.in_dimension(near) < 3 &&
-        CGAL::squared_distance(cp(tr.point(near)), point) < min_spacing * min_spacing)
-      return false;
-  }
+  if (has_surface_vertex_within(c3t3, point, min_spacing)) return false;
   Triangulation::Locate_type lt;
   int li = 0, lj = 0;
   const Triangulation::Cell_handle cell = tr.locate(wp, lt, li, lj);
@@ -224,10 +228,8 @@ class VoxelCheck {
 
  private:
   Point centre(std::size_t n) const {
-    const std::size_t nx = static_cast<std::size_t>(block_.size[0]), ny = static_cast<std::size_t>(block_.size[1]);
-    return Point(static_cast<double>(n % nx) * block_.spacing[0],
-                 static_cast<double>((n / nx) % ny) * block_.spacing[1],
-                 static_cast<double>(n / (nx * ny)) * block_.spacing[2]);
+    const Vec3 c = label_stages::local_of(block_, n);
+    return Point(c.x, c.y, c.z);
   }
 
   // The pairs of neighbours of different subdomains, one of them changed, whose centres are not
@@ -360,13 +362,7 @@ class LocalRefiner {
   // unless a surface vertex lies closer than `min_spacing` or the point is a vertex already.
   bool insert(const Point& point, const Domain::Index& index, double min_spacing) {
     Triangulation& tr = c3t3_.triangulation();
-    const auto cp = tr.geom_traits().construct_point_3_object();
-    if (min_spacing > 0) {
-      const Triangulation::Vertex_handle near = tr.nearest_power_vertex(point);
-      if (near != Triangulation::Vertex_handle() && !tr.is_infinite(near) && c3t3_.in_dimension(near) < 3 &&
-          CGAL::squared_distance(cp(tr.point(near)), point) < min_spacing * min_spacing)
-        return false;
-    }
+    if (has_surface_vertex_within(c3t3_, point, min_spacing)) return false;
     const Triangulation::Weighted_point wp = tr.geom_traits().construct_weighted_point_3_object()(point);
     bool is_in_zone = false;
     auto zone = facets_.conflicts_zone(wp, Triangulation::Facet(), is_in_zone);

@@ -14,6 +14,7 @@
 #include <limits>
 
 #include "libcore/geometry/triangle_angle.h"
+#include "libcore/tetmesh/tet_shape.h"
 #include "libcore/util/parallel_for.h"
 #include "libcore/util/seconds_since.h"
 
@@ -27,8 +28,11 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 constexpr double kMinGain = 1e-6;
 // Edge removal beyond this many tets around the edge is rare and its O(m^3) search not worth it.
 constexpr int kMaxRing = 10;
-// The shape smoothing's flips work on tets whose quality is below this (degrees).
-constexpr double kShapeFlipBelow = 45;
+// The shape smoothing's flips work on tets whose quality is below this (degrees). 35 rather than 45:
+// the frog's brain and kidney kept their mean radius ratio (0.791 against 0.790) with half the
+// tets tried, which were 2/3 of the first pass's time; below 30 the smoothing stalls at slivers it
+// may not worsen (0.769 at 20).
+constexpr double kShapeFlipBelow = 35;
 // The quality of a tet that is inverted or flat, and of a refused position: below that of every
 // positive tet, which is at least target + max_target - 180 >= -180 degrees. With an asymmetric
 // range a positive cap's quality is below zero, so any value above -180 (-1 was used) made an
@@ -44,25 +48,7 @@ Vec3 unit(const Vec3& v) {
   return n > 0 ? (1 / n) * v : Vec3{};
 }
 
-// The cosines of the tet's smallest and largest dihedral angles; false when it is not positive.
-bool dihedral_cosines(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, double& largest, double& smallest) {
-  if (!(dot(cross(b - a, c - a), d - a) > 0)) return false;
-  const Vec3 n[4] = {cross(c - b, d - b), cross(d - a, c - a), cross(b - a, d - a), cross(c - a, b - a)};
-  double length[4];
-  for (int i = 0; i < 4; ++i) {
-    length[i] = norm(n[i]);
-    if (!(length[i] > 0)) return false;
-  }
-  // The dihedral angle at the edge two faces share is 180 degrees minus the angle of their normals.
-  largest = -1, smallest = 1;
-  for (int i = 0; i < 4; ++i)
-    for (int j = i + 1; j < 4; ++j) {
-      const double cosine = -dot(n[i], n[j]) / (length[i] * length[j]);
-      largest = std::max(largest, cosine);
-      smallest = std::min(smallest, cosine);
-    }
-  return true;
-}
+using tet_shape::dihedral_cosines;
 
 class Improver {
  public:
@@ -73,7 +59,8 @@ class Improver {
         subdomain_(subdomain),
         options_(options),
         has_max_target_(options.max_target < 180),
-        is_symmetric_(options.target + options.max_target == 180) {
+        is_symmetric_(options.target + options.max_target == 180),
+        range_sum_(has_max_target_ ? options.target + options.max_target : kInfinity) {
     alive_.assign(tets_.size(), 1);
     quality_.resize(tets_.size());
     vertex_tets_.resize(points_.size());
@@ -82,6 +69,9 @@ class Improver {
       for (const int v : tets_[t]) vertex_tets_[static_cast<std::size_t>(v)].push_back(static_cast<int>(t));
     }
     classify_vertices();
+    moved_at_.assign(points_.size(), 0);
+    star_changed_at_.assign(points_.size(), 0);
+    settled_at_.assign(points_.size(), 0);
   }
 
   SliverRemovalStats run() {
@@ -196,6 +186,11 @@ class Improver {
                  : points_[static_cast<std::size_t>(t[static_cast<std::size_t>(i)])];
     double largest = 0, smallest = 0;
     if (!dihedral_cosines(p[0], p[1], p[2], p[3], largest, smallest)) return kRefused;
+    return quality_of_cosines(largest, smallest);
+  }
+
+  // The quality of a positive tet from the cosines of its smallest and largest dihedral angles.
+  double quality_of_cosines(double largest, double smallest) const {
     if (!has_max_target_) return std::acos(std::min(largest, 1.0)) * kDegrees;
     // min(smallest angle, 180 - largest) = acos of the largest |cosine|: one acos.
     if (is_symmetric_) return std::acos(std::min(std::max(largest, -smallest), 1.0)) * kDegrees;
@@ -648,6 +643,11 @@ class Improver {
   }
 
   void apply(const Change& c) {
+    const std::uint32_t now = ++clock_;
+    for (const int t : c.removed)
+      for (const int v : tets_[static_cast<std::size_t>(t)]) star_changed_at_[static_cast<std::size_t>(v)] = now;
+    for (const auto& n : c.added)
+      for (const int v : n) star_changed_at_[static_cast<std::size_t>(v)] = now;
     for (const int t : c.removed) {
       alive_[static_cast<std::size_t>(t)] = 0;
       for (const int v : tets_[static_cast<std::size_t>(t)]) {
@@ -728,6 +728,9 @@ class Improver {
     patch_.push_back({-1, -1});
     vertex_faces_.emplace_back();
     facet_floor_.push_back(0);
+    moved_at_.push_back(0);
+    star_changed_at_.push_back(0);
+    settled_at_.push_back(0);
     Change c;
     c.removed = around;
     for (const int u : around)
@@ -765,6 +768,9 @@ class Improver {
     patch_.pop_back();
     vertex_faces_.pop_back();
     facet_floor_.pop_back();
+    moved_at_.pop_back();
+    star_changed_at_.pop_back();
+    settled_at_.pop_back();
     return false;
   }
 
@@ -772,8 +778,8 @@ class Improver {
 
   // Moves v as smooth_shapes says; writes only v's position and its tets' qualities and radius
   // ratios, and reads only its neighbours' positions, so vertices that share no tet may move at the
-  // same time. `qualities` and `alphas` are scratch space.
-  bool move_to_shape(std::size_t v, std::vector<double>& qualities, std::vector<double>& alphas) {
+  // same time. `shapes` is scratch space.
+  bool move_to_shape(std::size_t v, std::vector<tet_shape::Shape>& shapes) {
     const Kind kind = kind_[v];
     const auto& star = vertex_tets_[v];
     if (kind == Kind::fixed || star.empty()) return false;
@@ -804,6 +810,7 @@ class Improver {
     centroid = (1 / static_cast<double>(neighbours)) * centroid;
     const Vec3 odt = (1 / weight) * sum;
     const double floor = std::min(old_min, options_.target);
+    const tet_shape::CosineFloor below(floor, range_sum_);
     // A sliding vertex moves in the patch's tangent plane at x, then back onto the patch.
     Vec3 normal;
     double reach = kInfinity;
@@ -819,23 +826,45 @@ class Improver {
         y = y - dot(y - x, normal) * normal;
         if (!project(vi, y, normal, 0.5 * reach, y)) continue;
       }
-      if (star_quality(vi, y, floor - kMinGain, &qualities) < floor) continue;
+      // Every tet at least at the floor, then a better mean radius ratio, then the surface's own
+      // conditions (cosines first: an arc cosine per tet only for the move taken).
+      bool is_refused = false;
       double new_alpha = 0;
-      alphas.clear();
+      shapes.clear();
       for (const int t : star) {
-        alphas.push_back(radius_ratio(tets_[static_cast<std::size_t>(t)], vi, y));
-        new_alpha += alphas.back();
+        const auto& q = tets_[static_cast<std::size_t>(t)];
+        Vec3 p[4];
+        for (std::size_t i = 0; i < 4; ++i) p[i] = q[i] == vi ? y : point(q[i]);
+        shapes.push_back(tet_shape::shape(p[0], p[1], p[2], p[3]));
+        if (below.is_below(shapes.back())) {
+          is_refused = true;
+          break;
+        }
+        new_alpha += shapes.back().radius_ratio;
       }
-      if (!(new_alpha > old_alpha + 1e-9 * static_cast<double>(star.size()))) continue;
+      if (is_refused || !(new_alpha > old_alpha + 1e-9 * static_cast<double>(star.size()))) continue;
+      if (kind == Kind::sliding && !is_surface_move_allowed(vi, y)) continue;
       points_[v] = y;
       // The values just computed at y are those of the tets now: no second computation.
       for (std::size_t k = 0; k < star.size(); ++k) {
-        quality_[static_cast<std::size_t>(star[k])] = qualities[k];
-        shape_alpha_[static_cast<std::size_t>(star[k])] = alphas[k];
+        quality_[static_cast<std::size_t>(star[k])] =
+            quality_of_cosines(shapes[k].largest_cosine, shapes[k].smallest_cosine);
+        shape_alpha_[static_cast<std::size_t>(star[k])] = shapes[k].radius_ratio;
       }
       return true;
     }
     return false;
+  }
+
+  // Whether v's last evaluation by move_to_shape found no move and nothing it depends on has changed
+  // since (its tets, their corners' positions): it would find none again.
+  bool is_settled(std::size_t v) const {
+    const std::uint32_t at = settled_at_[v];
+    if (at == 0 || star_changed_at_[v] >= at) return false;
+    for (const int t : vertex_tets_[v])
+      for (const int w : tets_[static_cast<std::size_t>(t)])
+        if (moved_at_[static_cast<std::size_t>(w)] >= at) return false;
+    return true;
   }
 
   // Vertices that may move, in classes of which no two share a tet (greedy colouring in index
@@ -876,16 +905,30 @@ class Improver {
     shape_alpha_.assign(tets_.size(), 0);
     parallel_for(tets_.size(), options_.threads, [&](std::size_t begin, std::size_t end) {
       for (std::size_t t = begin; t < end; ++t)
-        if (alive_[t]) shape_alpha_[t] = radius_ratio(tets_[t], -1, {});
+        if (alive_[t]) shape_alpha_[t] = radius_ratio(tets_[t]);
     });
-    for (const std::vector<int>& members : independent_classes()) {
+    const auto classes = independent_classes();
+    for (const std::vector<int>& members : classes) {
       std::vector<std::uint8_t> moved(members.size(), 0);
-      parallel_for(members.size(), options_.threads, [&](std::size_t begin, std::size_t end) {
-        std::vector<double> qualities, alphas;
-        for (std::size_t k = begin; k < end; ++k)
-          moved[k] = move_to_shape(static_cast<std::size_t>(members[k]), qualities, alphas) ? 1 : 0;
+      const std::uint32_t now = ++clock_;
+      // A vertex costs microseconds (its star's tets at up to four positions): chunks of 64 let the
+      // threads share a small tissue's classes of a few hundred vertices.
+      parallel_for(members.size(), options_.threads, 64, [&](std::size_t begin, std::size_t end) {
+        std::vector<tet_shape::Shape> shapes;
+        for (std::size_t k = begin; k < end; ++k) {
+          const std::size_t v = static_cast<std::size_t>(members[k]);
+          if (is_settled(v)) {
+            moved[k] = 2;
+            continue;
+          }
+          moved[k] = move_to_shape(v, shapes) ? 1 : 0;
+          if (moved[k])
+            moved_at_[v] = now;
+          else
+            settled_at_[v] = now;
+        }
       });
-      for (const std::uint8_t m : moved) moves += m;
+      for (const std::uint8_t m : moved) moves += m == 1;
     }
     // Then the interior flips (edge removals, 2-3 flips) of the tets still below kShapeFlipBelow,
     // worst first: smoothing alone cannot leave the connectivity CGAL made. After the first pass
@@ -909,20 +952,9 @@ class Improver {
     return moves;
   }
 
-  // 3 r_in / R of tet q with vertex `moved` at `at` (1 for a regular tet); 0 when not positive.
-  double radius_ratio(const std::array<int, 4>& q, int moved, const Vec3& at) const {
-    Vec3 p[4];
-    for (std::size_t i = 0; i < 4; ++i) p[i] = q[i] == moved ? at : point(q[i]);
-    const Vec3 u = p[1] - p[0], w = p[2] - p[0], z = p[3] - p[0];
-    const double six_volume = dot(cross(u, w), z);
-    if (!(six_volume > 0)) return 0;
-    const double area =
-        norm(cross(p[1] - p[3], p[2] - p[3])) + norm(cross(w, z)) + norm(cross(u, z)) + norm(cross(u, w));
-    // Circumcentre relative to p[0]: (|u|^2 (w x z) + |w|^2 (z x u) + |z|^2 (u x w)) / (2 * 6V).
-    const Vec3 c = (1 / (2 * six_volume)) *
-                   (squared_norm(u) * cross(w, z) + squared_norm(w) * cross(z, u) + squared_norm(z) * cross(u, w));
-    const double r_in = six_volume / area;  // 3V / (sum of face areas), the face areas being half the norms
-    return 3 * r_in / norm(c);
+  // 3 r_in / R of tet q (1 for a regular tet); 0 when not positive.
+  double radius_ratio(const std::array<int, 4>& q) const {
+    return tet_shape::shape(point(q[0]), point(q[1]), point(q[2]), point(q[3])).radius_ratio;
   }
 
   bool circumcentre(const std::array<int, 4>& q, Vec3& out) const {
@@ -952,12 +984,18 @@ class Improver {
       if (smallest <= bound) return smallest;
     }
     if (smallest <= kRefused || kind_[static_cast<std::size_t>(v)] != Kind::sliding) return smallest;
+    return is_surface_move_allowed(v, x) ? smallest : kRefused;
+  }
+
+  // Whether sliding vertex v may go to x as far as its boundary triangles are concerned: none gets
+  // too thin or turns far, and (max_vertex_drift) they still pass near v's old place.
+  bool is_surface_move_allowed(int v, const Vec3& x) const {
     for (const int f : vertex_faces_[static_cast<std::size_t>(v)]) {
       const std::array<Vec3, 3> p = face_corners(f, v, x);
-      if (smallest_triangle_angle(p[0], p[1], p[2]) < facet_floor_[static_cast<std::size_t>(v)]) return kRefused;
+      if (smallest_triangle_angle(p[0], p[1], p[2]) < facet_floor_[static_cast<std::size_t>(v)]) return false;
       // Far turns of the surface would show in the boundary's normals: 45 degrees at most.
       if (dot(unit(cross(p[1] - p[0], p[2] - p[0])), face_normal_[static_cast<std::size_t>(f)]) < std::sqrt(0.5))
-        return kRefused;
+        return false;
     }
     if (options_.max_vertex_drift > 0) {
       // The vertex's old place is on the surface: its new triangles must still pass near it, or a
@@ -969,9 +1007,9 @@ class Improver {
         const std::array<Vec3, 3> p = face_corners(f, v, x);
         nearest = std::min(nearest, squared_norm(closest_point_on_triangle(old, p[0], p[1], p[2]) - old));
       }
-      if (nearest > options_.max_vertex_drift * options_.max_vertex_drift) return kRefused;
+      if (nearest > options_.max_vertex_drift * options_.max_vertex_drift) return false;
     }
-    return smallest;
+    return true;
   }
 
   Vec3 vertex_normal(int v, const Vec3& x) const {
@@ -1083,6 +1121,7 @@ class Improver {
     }
     if (!is_moved) return false;
     points_[static_cast<std::size_t>(v)] = x;
+    moved_at_[static_cast<std::size_t>(v)] = ++clock_;
     for (const int t : star) quality_[static_cast<std::size_t>(t)] = quality(tets_[static_cast<std::size_t>(t)]);
     ++(kind == Kind::sliding ? stats.surface_vertex_moves : stats.vertex_moves);
     return true;
@@ -1110,6 +1149,7 @@ class Improver {
   const SliverRemovalOptions& options_;
   const bool has_max_target_;
   const bool is_symmetric_;  // max_target = 180 - target
+  const double range_sum_;   // target + max_target, infinite without a max_target (tet_shape::CosineFloor)
   std::vector<std::uint8_t> alive_;
   std::vector<double> quality_;
   std::vector<std::vector<int>> vertex_tets_;
@@ -1122,6 +1162,11 @@ class Improver {
   std::vector<std::vector<int>> vertex_faces_;
   std::vector<double> facet_floor_;  // smallest angle a vertex's triangles may get, degrees
   std::vector<double> shape_alpha_;  // radius ratio of each tet during a pass of the shape smoothing
+  // What the shape smoothing needs to skip a vertex that found no move and whose surroundings are
+  // as they were (is_settled): a clock that ticks per class and per change of the tets, and per
+  // vertex when it last moved, when its tets last changed, and when it last found no move (0 = never).
+  std::uint32_t clock_ = 0;
+  std::vector<std::uint32_t> moved_at_, star_changed_at_, settled_at_;
 };
 
 }  // namespace

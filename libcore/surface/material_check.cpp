@@ -44,7 +44,40 @@ struct FaceOnEdge {
   double angle = 0;         // of its third corner around the edge
 };
 
+// The points less the centre of their bounding box.
+std::vector<Vec3> relative_to_box_centre(const std::vector<Vec3>& points) {
+  if (points.empty()) return {};
+  Vec3 lo = points.front(), hi = lo;
+  for (const Vec3& p : points) {
+    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+  }
+  const Vec3 centre = 0.5 * (lo + hi);
+  std::vector<Vec3> relative;
+  relative.reserve(points.size());
+  for (const Vec3& p : points) relative.push_back(p - centre);
+  return relative;
+}
+
 }  // namespace
+
+std::vector<double> material_volumes(const SurfaceMesh& mesh, const std::vector<Vec3>& points,
+                                     const std::vector<std::int32_t>& labels) {
+  const auto index = [&labels](std::int32_t l) -> std::ptrdiff_t {
+    const auto it = std::lower_bound(labels.begin(), labels.end(), l);
+    return it != labels.end() && *it == l ? it - labels.begin() : -1;
+  };
+  std::vector<double> volume(labels.size(), 0.0);
+  for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
+    if (mesh.region[f] == mesh.region2[f]) continue;
+    const auto& t = mesh.triangles[f];
+    const double six_v = dot(points[static_cast<std::size_t>(t[0])],
+                             cross(points[static_cast<std::size_t>(t[1])], points[static_cast<std::size_t>(t[2])]));
+    if (const auto behind = index(mesh.region[f]); behind >= 0) volume[static_cast<std::size_t>(behind)] += six_v / 6.0;
+    if (const auto front = index(mesh.region2[f]); front >= 0) volume[static_cast<std::size_t>(front)] -= six_v / 6.0;
+  }
+  return volume;
+}
 
 bool is_multi_material(const SurfaceMesh& mesh) { return mesh.has_region() && mesh.has_region2(); }
 
@@ -163,29 +196,21 @@ MaterialCheck check_materials(const SurfaceMesh& mesh, std::size_t max_listed) {
 
   // Per material: faces, pieces and the volume its boundary encloses, about the
   // box centre.
-  std::array<double, 3> lo{}, hi{};
-  if (!mesh.points.empty()) lo = hi = {mesh.points[0].x, mesh.points[0].y, mesh.points[0].z};
-  for (const Vec3& p : mesh.points)
-    for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], p[a]), hi[a] = std::max(hi[a], p[a]);
-  const Vec3 centre = {0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1]), 0.5 * (lo[2] + hi[2])};
   std::map<std::int32_t, MaterialSummary> materials;
   std::map<std::int32_t, std::vector<int>> roots;
-  for (std::size_t f = 0; f < n_faces; ++f) {
-    const auto& t = mesh.triangles[f];
-    const Vec3 p0 = mesh.points[static_cast<std::size_t>(t[0])] - centre,
-               p1 = mesh.points[static_cast<std::size_t>(t[1])] - centre,
-               p2 = mesh.points[static_cast<std::size_t>(t[2])] - centre;
-    const double six_v = dot(p0, cross(p1, p2));
+  for (std::size_t f = 0; f < n_faces; ++f)
     for (int side = 0; side < 2; ++side) {
       const std::int32_t label = side == 0 ? mesh.region[f] : mesh.region2[f];
       if (label == 0 || mesh.region[f] == mesh.region2[f]) continue;
       MaterialSummary& m = materials[label];
       m.label = label;
       ++m.triangles;
-      m.volume += (side == 0 ? six_v : -six_v) / 6.0;
       roots[label].push_back(sides.find(2 * static_cast<int>(f) + side));
     }
-  }
+  std::vector<std::int32_t> labels;
+  for (const auto& [label, m] : materials) labels.push_back(label);
+  const std::vector<double> volumes = material_volumes(mesh, relative_to_box_centre(mesh.points), labels);
+  for (std::size_t k = 0; k < labels.size(); ++k) materials[labels[k]].volume = volumes[k];
   check.sheet_of_side.resize(2 * n_faces);
   for (std::size_t n = 0; n < 2 * n_faces; ++n) check.sheet_of_side[n] = sides.find(static_cast<int>(n));
   for (auto& [label, m] : materials) {

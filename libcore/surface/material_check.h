@@ -69,6 +69,15 @@ std::string position_text(const Vec3& p);
 //! `region2`.
 bool is_multi_material(const SurfaceMesh& mesh);
 
+//! \brief The volume each material's boundary encloses with the vertices at `points` (the mesh's
+//!   own, or moved ones: one per vertex, best relative to a point near the surface, as large
+//!   coordinates cost digits), mm^3, at k for `labels[k]`. A face adds to the material behind it
+//!   (its `region`) and takes from the one in front; labels not in `labels` (0, the outside) and
+//!   faces with the same label on both sides count for nothing.
+//! \pre is_multi_material(mesh); `labels` ascending; indices valid
+std::vector<double> material_volumes(const SurfaceMesh& mesh, const std::vector<Vec3>& points,
+                                     const std::vector<std::int32_t>& labels);
+
 //! \brief Checks the rule of the file comment and summarises the materials.
 //! \pre is_multi_material(mesh); indices valid
 //! \throw InputError if a face refers to a missing vertex

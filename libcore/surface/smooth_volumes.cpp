@@ -4,7 +4,10 @@
 #include <cmath>
 #include <string>
 
+#include <Eigen/LU>
+
 #include "libcore/errors.h"
+#include "libcore/surface/material_check.h"
 
 namespace core {
 namespace {
@@ -32,55 +35,15 @@ Sides material_sides(const SurfaceMesh& mesh) {
   return s;
 }
 
-// Each material's enclosed volume with the points `x` (relative to a point near the surface, so
-// large coordinates cost no digits): faces leave the material behind them, enter the one in front.
-std::vector<double> volumes(const SurfaceMesh& mesh, const std::vector<Vec3>& x, const Sides& sides) {
-  std::vector<double> v(sides.labels.size(), 0.0);
-  for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
-    const auto& t = mesh.triangles[f];
-    const double six = dot(x[static_cast<std::size_t>(t[0])],
-                           cross(x[static_cast<std::size_t>(t[1])], x[static_cast<std::size_t>(t[2])]));
-    const auto [behind, front] = sides.of_face[f];
-    if (behind >= 0) v[static_cast<std::size_t>(behind)] += six / 6;
-    if (front >= 0) v[static_cast<std::size_t>(front)] -= six / 6;
-  }
-  return v;
-}
-
-// Solves a x = b (n x n, row-major) by elimination with partial pivoting; an unknown whose pivot
-// vanishes (a material with no boundary of its own to move) is left 0.
-std::vector<double> solve(std::vector<double> a, std::vector<double> b) {
-  const std::size_t n = b.size();
-  double scale = 0;
-  for (const double e : a) scale = std::max(scale, std::abs(e));
-  std::vector<std::size_t> order(n);
-  for (std::size_t i = 0; i < n; ++i) order[i] = i;
-  std::vector<char> is_free(n, 0);
-  for (std::size_t c = 0; c < n; ++c) {
-    std::size_t best = c;
-    for (std::size_t r = c + 1; r < n; ++r)
-      if (std::abs(a[r * n + c]) > std::abs(a[best * n + c])) best = r;
-    if (!(std::abs(a[best * n + c]) > 1e-12 * scale)) {
-      is_free[c] = 1;
-      continue;
-    }
-    for (std::size_t k = 0; k < n; ++k) std::swap(a[c * n + k], a[best * n + k]);
-    std::swap(b[c], b[best]);
-    for (std::size_t r = c + 1; r < n; ++r) {
-      const double factor = a[r * n + c] / a[c * n + c];
-      if (factor == 0) continue;
-      for (std::size_t k = c; k < n; ++k) a[r * n + k] -= factor * a[c * n + k];
-      b[r] -= factor * b[c];
-    }
-  }
-  std::vector<double> x(n, 0.0);
-  for (std::size_t c = n; c-- > 0;) {
-    if (is_free[c]) continue;
-    double sum = b[c];
-    for (std::size_t k = c + 1; k < n; ++k) sum -= a[c * n + k] * x[k];
-    x[c] = sum / a[c * n + c];
-  }
-  return x;
+// Solves a x = b (n x n, row-major) with Eigen's fully pivoted LU; an unknown the system leaves
+// free (a material with no boundary of its own to move: its column vanishes) is left 0.
+std::vector<double> solve(const std::vector<double>& a, const std::vector<double>& b) {
+  const auto n = static_cast<Eigen::Index>(b.size());
+  const Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> matrix(a.data(), n, n);
+  Eigen::FullPivLU<Eigen::MatrixXd> lu(matrix);
+  lu.setThreshold(1e-12);
+  const Eigen::VectorXd x = lu.solve(Eigen::Map<const Eigen::VectorXd>(b.data(), n));
+  return {x.data(), x.data() + n};
 }
 
 // The displacement field of the file comment for the offsets `p` (one per material).
@@ -168,7 +131,7 @@ VolumeRestoreResult restore_material_volumes(SurfaceMesh& mesh, const std::map<s
   std::vector<Vec3> x0(mesh.points.size());
   for (std::size_t v = 0; v < x0.size(); ++v) x0[v] = mesh.points[v] - centre;
 
-  const std::vector<double> before = volumes(mesh, x0, sides);
+  const std::vector<double> before = material_volumes(mesh, x0, sides.labels);
   std::vector<double> target(n);
   for (std::size_t m = 0; m < n; ++m) {
     const auto it = targets.find(sides.labels[m]);
@@ -200,7 +163,7 @@ VolumeRestoreResult restore_material_volumes(SurfaceMesh& mesh, const std::map<s
     ++result.steps;
     u = offsets.field(p);
     for (std::size_t v = 0; v < x.size(); ++v) x[v] = x0[v] + u[v];
-    now = volumes(mesh, x, sides);
+    now = material_volumes(mesh, x, sides.labels);
   }
   for (std::size_t v = 0; v < x.size(); ++v) {
     if (u[v] == Vec3{}) continue;  // unmoved points keep their bits

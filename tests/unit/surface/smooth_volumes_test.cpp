@@ -110,4 +110,51 @@ TEST(RestoreMaterialVolumes, FixedVerticesStayWhereTheyAre) {
     }
 }
 
+TEST(RestoreMaterialVolumes, AMaterialThatCannotMoveKeepsOffsetZeroAndTheOthersStillHitTheirTargets) {
+  // Three nested spheres: 3 inside radius 0.5, 2 out to radius 1, 1 out to radius 2.
+  core::SurfaceMesh m = nested_spheres();
+  const core::SurfaceMesh inner = icosphere(3, 0.5);
+  const int base = static_cast<int>(m.points.size());
+  m.points.insert(m.points.end(), inner.points.begin(), inner.points.end());
+  for (const auto& t : inner.triangles) {
+    m.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+    m.region.push_back(3);
+    m.region2.push_back(2);
+  }
+  // Every vertex of label 1's boundary (the outer and the middle sphere) fixed: its offset moves
+  // nothing, its column of the system vanishes, and it is left 0; the inner sphere alone moves,
+  // trading volume between 2 and 3.
+  std::vector<char> fixed(m.points.size(), 0);
+  for (int v = 0; v < base; ++v) fixed[static_cast<std::size_t>(v)] = 1;
+  const auto before = core::check_materials(m);
+  const double v2 = before.find(2)->volume, v3 = before.find(3)->volume;
+  const core::VolumeRestoreResult r =
+      core::restore_material_volumes(m, {{2, v2 - 0.05 * v3}, {3, 1.05 * v3}}, 0, fixed);
+  const auto after = core::check_materials(m);
+  ASSERT_EQ(r.materials.size(), 3u);
+  EXPECT_EQ(r.materials[0].offset, 0.0);
+  EXPECT_NEAR(after.find(1)->volume, before.find(1)->volume, 1e-12 * before.find(1)->volume);
+  EXPECT_NEAR(after.find(2)->volume, v2 - 0.05 * v3, 1e-9 * v2);
+  EXPECT_NEAR(after.find(3)->volume, 1.05 * v3, 1e-9 * v3);
+  EXPECT_GT(r.materials[2].offset - r.materials[1].offset, 0.0);  // the inner sphere moved out
+}
+
+TEST(MaterialVolumes, MovedPointsGiveTheVolumesOfTheMovedSurface) {
+  const core::SurfaceMesh m = nested_spheres();
+  // Scaled by 2 about the origin: every volume times 8, the outside left out, labels as asked.
+  std::vector<core::Vec3> scaled;
+  for (const core::Vec3& p : m.points) scaled.push_back(2.0 * p);
+  const std::vector<double> v = core::material_volumes(m, m.points, {1, 2});
+  const std::vector<double> w = core::material_volumes(m, scaled, {1, 2});
+  ASSERT_EQ(w.size(), 2u);
+  EXPECT_NEAR(w[0], 8 * v[0], 1e-9 * v[0]);
+  EXPECT_NEAR(w[1], 8 * v[1], 1e-9 * v[1]);
+  const auto check = core::check_materials(m);
+  EXPECT_NEAR(v[0], check.find(1)->volume, 1e-9 * v[0]);
+  EXPECT_LT(v[1], 4.0 / 3.0 * pi);  // inscribed in the unit ball
+  EXPECT_GT(v[1], 0.98 * 4.0 / 3.0 * pi);
+  EXPECT_EQ(core::material_volumes(m, m.points, {2}).size(), 1u);
+  EXPECT_NEAR(core::material_volumes(m, m.points, {2})[0], v[1], 1e-12 * v[1]);
+}
+
 }  // namespace

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <mutex>
 
 #include "libcore/geometry/triangle_angle.h"
 #include "libcore/tetmesh/tet_shape.h"
@@ -64,10 +65,11 @@ class Improver {
     alive_.assign(tets_.size(), 1);
     quality_.resize(tets_.size());
     vertex_tets_.resize(points_.size());
-    for (std::size_t t = 0; t < tets_.size(); ++t) {
-      quality_[t] = quality(tets_[t]);
+    parallel_for(tets_.size(), options_.threads, [this](std::size_t begin, std::size_t end) {
+      for (std::size_t t = begin; t < end; ++t) quality_[t] = quality(tets_[t]);
+    });
+    for (std::size_t t = 0; t < tets_.size(); ++t)
       for (const int v : tets_[t]) vertex_tets_[static_cast<std::size_t>(v)].push_back(static_cast<int>(t));
-    }
     classify_vertices();
     moved_at_.assign(points_.size(), 0);
     star_changed_at_.assign(points_.size(), 0);
@@ -202,79 +204,98 @@ class Improver {
   static bool has(const std::array<int, 4>& t, int v) { return t[0] == v || t[1] == v || t[2] == v || t[3] == v; }
 
   // The true smallest and largest dihedral angles (not the quality), and the tets outside the range.
+  // Shared by the threads: the smallest, the largest and a count are the same in any order.
   void measure(double& smallest, double& largest, std::size_t& below) const {
     smallest = kInfinity;
     largest = 0;
     below = 0;
-    for (std::size_t t = 0; t < tets_.size(); ++t) {
-      if (!alive_[t]) continue;
-      const auto& q = tets_[t];
-      const DihedralRange r = dihedral_range(point(q[0]), point(q[1]), point(q[2]), point(q[3]));
-      smallest = std::min(smallest, r.min < 0 ? 0.0 : r.min);
-      largest = std::max(largest, r.min < 0 ? 180.0 : r.max);
-      if (quality_[t] < options_.target) ++below;
-    }
+    std::mutex merge;
+    parallel_for(tets_.size(), options_.threads, [&](std::size_t begin, std::size_t end) {
+      double lo = kInfinity, hi = 0;
+      std::size_t n = 0;
+      for (std::size_t t = begin; t < end; ++t) {
+        if (!alive_[t]) continue;
+        const auto& q = tets_[t];
+        const DihedralRange r = dihedral_range(point(q[0]), point(q[1]), point(q[2]), point(q[3]));
+        lo = std::min(lo, r.min < 0 ? 0.0 : r.min);
+        hi = std::max(hi, r.min < 0 ? 180.0 : r.max);
+        if (quality_[t] < options_.target) ++n;
+      }
+      const std::lock_guard<std::mutex> lock(merge);
+      smallest = std::min(smallest, lo);
+      largest = std::max(largest, hi);
+      below += n;
+    });
     if (smallest == kInfinity) smallest = 0;
+  }
+
+  // One face of the mesh, used by uses[i, j) (its tets, ascending), v its smallest corner: a
+  // boundary or interface triangle is added, the corners of a face of more than two tets are fixed.
+  template <class Uses>
+  void classify_face(int v, const Uses& uses, std::size_t i, std::size_t j) {
+    if (j - i > 2) {  // not a manifold: nothing there moves
+      for (const int w : {v, uses[i].rest[0], uses[i].rest[1]}) kind_[static_cast<std::size_t>(w)] = Kind::fixed;
+      return;
+    }
+    int hi = subdomain_[static_cast<std::size_t>(uses[i].tet)], lo = 0;
+    std::size_t from = i;
+    if (j - i == 2) {
+      const int s1 = subdomain_[static_cast<std::size_t>(uses[i + 1].tet)];
+      if (s1 == hi) return;  // inside a subdomain
+      if (s1 > hi)
+        lo = hi, hi = s1, from = i + 1;
+      else
+        lo = s1;
+    }
+    const auto& q = tets_[static_cast<std::size_t>(uses[from].tet)];
+    const int f = uses[from].face;
+    const std::array<int, 3> tri{q[static_cast<std::size_t>(kFace[f][0])], q[static_cast<std::size_t>(kFace[f][1])],
+                                 q[static_cast<std::size_t>(kFace[f][2])]};
+    add_face(tri, hi, lo);
+    for (const int w : tri) {
+      auto& p = patch_[static_cast<std::size_t>(w)];
+      if (p[0] < 0)
+        p = {hi, lo};
+      else if (p[0] != hi || p[1] != lo)
+        kind_[static_cast<std::size_t>(w)] = Kind::fixed;
+    }
   }
 
   // Boundary and interface triangles (a face of one tet, or of two tets of different subdomains),
   // turned so that their normal leaves the larger subdomain of the two sides; a vertex on them moves
   // along them only if they all separate the same two subdomains and form one fan around it.
   void classify_vertices() {
+    // The uses of each face, found at its smallest corner: for each vertex v in turn, the faces of
+    // its tets whose smallest corner is v, sorted by their other two corners. That visits the faces
+    // in the order of their sorted corners, as one sort of all 4n uses would (10M on the whole frog,
+    // most of the setup's time), in small sorts of a vertex's tets.
     struct FaceUse {
-      std::array<int, 3> key;
+      std::array<int, 2> rest;  // the face's other two corners, ascending
       int tet, face;
     };
     std::vector<FaceUse> uses;
-    uses.reserve(tets_.size() * 4);
-    for (std::size_t t = 0; t < tets_.size(); ++t)
-      for (int f = 0; f < 4; ++f) {
-        std::array<int, 3> key;
-        for (int i = 0; i < 3; ++i) key[static_cast<std::size_t>(i)] = tets_[t][static_cast<std::size_t>(kFace[f][i])];
-        std::sort(key.begin(), key.end());
-        uses.push_back({key, static_cast<int>(t), f});
-      }
-    std::sort(uses.begin(), uses.end(),
-              [](const FaceUse& a, const FaceUse& b) { return a.key != b.key ? a.key < b.key : a.tet < b.tet; });
     kind_.assign(points_.size(), Kind::free);
     patch_.assign(points_.size(), {-1, -1});
     vertex_faces_.resize(points_.size());
-    auto oriented = [this](int t, int f) {
-      const auto& q = tets_[static_cast<std::size_t>(t)];
-      return std::array<int, 3>{q[static_cast<std::size_t>(kFace[f][0])], q[static_cast<std::size_t>(kFace[f][1])],
-                                q[static_cast<std::size_t>(kFace[f][2])]};
-    };
-    for (std::size_t i = 0; i < uses.size();) {
-      std::size_t j = i + 1;
-      while (j < uses.size() && uses[j].key == uses[i].key) ++j;
-      const int t0 = uses[i].tet;
-      if (j - i > 2) {  // not a manifold: nothing there moves
-        for (const int v : uses[i].key) kind_[static_cast<std::size_t>(v)] = Kind::fixed;
-      } else {
-        int hi = subdomain_[static_cast<std::size_t>(t0)], lo = 0;
-        std::size_t from = i;
-        if (j - i == 2) {
-          const int s1 = subdomain_[static_cast<std::size_t>(uses[i + 1].tet)];
-          if (s1 == hi) {
-            i = j;
-            continue;  // inside a subdomain
-          }
-          if (s1 > hi)
-            lo = hi, hi = s1, from = i + 1;
-          else
-            lo = s1;
+    for (std::size_t v = 0; v < points_.size(); ++v) {
+      uses.clear();
+      for (const int t : vertex_tets_[v])
+        for (int f = 0; f < 4; ++f) {
+          const auto& q = tets_[static_cast<std::size_t>(t)];
+          if (q[static_cast<std::size_t>(f)] == static_cast<int>(v)) continue;  // the face without v
+          std::array<int, 3> key;
+          for (int i = 0; i < 3; ++i) key[static_cast<std::size_t>(i)] = q[static_cast<std::size_t>(kFace[f][i])];
+          std::sort(key.begin(), key.end());
+          if (key[0] == static_cast<int>(v)) uses.push_back({{key[1], key[2]}, t, f});
         }
-        const std::array<int, 3> tri = oriented(uses[from].tet, uses[from].face);
-        add_face(tri, hi, lo);
-        for (const int v : tri) {
-          auto& p = patch_[static_cast<std::size_t>(v)];
-          if (p[0] < 0)
-            p = {hi, lo};
-          else if (p[0] != hi || p[1] != lo)
-            kind_[static_cast<std::size_t>(v)] = Kind::fixed;
-        }
+      std::sort(uses.begin(), uses.end(),
+                [](const FaceUse& a, const FaceUse& b) { return a.rest != b.rest ? a.rest < b.rest : a.tet < b.tet; });
+      for (std::size_t i = 0; i < uses.size();) {
+        std::size_t j = i + 1;
+        while (j < uses.size() && uses[j].rest == uses[i].rest) ++j;
+        classify_face(static_cast<int>(v), uses, i, j);
+        i = j;
       }
-      i = j;
     }
     facet_floor_.assign(points_.size(), 0);
     for (std::size_t v = 0; v < points_.size(); ++v) {

@@ -210,6 +210,10 @@ class VoxelCheck {
     const std::vector<std::pair<std::size_t, std::size_t>> lost = lost_pairs();
     std::fill(is_changed_.begin(), is_changed_.end(), 0);
     const auto intersection = domain_.construct_intersection_object();
+    std::unordered_set<std::size_t> is_open;  // voxels with a crossing far from the surface
+    const auto is_still_open = [this](std::size_t n) {
+      return meshed_[n] != block_.subdomain[n] && was_open_.count(n) != 0;
+    };
     std::size_t inserted = 0;
     Triangulation::Cell_handle hint;
     for (const auto& [n, m] : lost) {
@@ -218,11 +222,22 @@ class VoxelCheck {
       const Point& p = std::get<0>(hit);
       // A centre on the wrong side of a surface that passes close by is the staircase of the
       // voxels, which the facet distance criterion already bounds; a point there would only refine.
-      if (is_near_surface(p, hint)) continue;
+      // But a voxel the surface still passes over after the last round gave it its far crossing (a
+      // pit or a crevice one voxel wide, the far crossing at its bottom) gets every crossing with
+      // its neighbours, the near ones on its walls too: a point at the bottom alone can stay a
+      // vertex that no surface facet reaches (its Voronoi cell meets the pit's surface within one
+      // of its faces), the pit still bridged.
+      if (is_near_surface(p, hint)) {
+        if (!is_still_open(n) && !is_still_open(m)) continue;
+      } else {
+        if (meshed_[n] != block_.subdomain[n]) is_open.insert(n);
+        if (meshed_[m] != block_.subdomain[m]) is_open.insert(m);
+      }
       if (!insert(p, std::get<1>(hit))) continue;
       ++inserted;
       hint = Triangulation::Cell_handle();  // the insertion may have removed it
     }
+    was_open_ = std::move(is_open);
     return inserted;
   }
 
@@ -256,7 +271,9 @@ class VoxelCheck {
         const bool is_inside = axis == 0 ? i + 1 < nx : axis == 1 ? j + 1 < ny : k + 1 < nz;
         const std::size_t m = n + (axis == 0 ? 1 : axis == 1 ? sy : sz);
         if (!is_inside || block_.subdomain[m] == v || !(is_changed_[n] || is_changed_[m])) continue;
-        if (meshed_at(n) != v || meshed_at(m) != block_.subdomain[m]) lost.emplace_back(n, m);
+        // Both located: round() asks which of the two is on the wrong side.
+        const bool is_n_lost = meshed_at(n) != v, is_m_lost = meshed_at(m) != block_.subdomain[m];
+        if (is_n_lost || is_m_lost) lost.emplace_back(n, m);
       }
     }
     return lost;
@@ -336,6 +353,7 @@ class VoxelCheck {
   std::vector<std::uint8_t> is_changed_;  // voxels whose pairs are tested in the next round
   std::size_t stamp_ = 0;                 // newest cell when the last round began
   bool has_run_ = false;
+  std::unordered_set<std::size_t> was_open_;  // voxels with a far crossing in the last round
 };
 
 // Surface points added to a refined complex, refined around them only. CGAL's facet and cell

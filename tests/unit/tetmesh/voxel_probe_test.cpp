@@ -1,6 +1,8 @@
-// The voxel check after CGAL's refinement (CgalCriteria::probe_rounds) on a hand-built block: a
+// The voxel check after CGAL's refinement (CgalCriteria::probe_rounds) on hand-built blocks: a
 // cube with a one-voxel slit cut halfway into it, which Delaunay refinement at the frog's sizes
-// never sees (no Voronoi edge crosses it) and the check finds.
+// never sees (no Voronoi edge crosses it) and the check finds; and a slab with one-voxel pits in its
+// top, on the frog's 1 x 1 x 1.5 mm voxels (the liver's and the stomach's 1.3 mm misses), which a
+// point at each pit's bottom alone does not open.
 
 #include <gtest/gtest.h>
 
@@ -104,6 +106,57 @@ TEST(VoxelProbe, TheCheckOpensTheSlit) {
   ASSERT_FALSE(m.probe_points.empty());
   EXPECT_GT(m.probe_points.front(), 0u);
   EXPECT_EQ(slit_voxels_filled(m), 0);
+}
+
+// A slab (label 1 on voxels 2..19 in x and y, 2..7 in z) with a one-voxel pit in its top layer
+// every 4 voxels: 16 pits.
+constexpr int kSlabTop = 7;
+bool is_pit(int i, int j, int k) {
+  return k == kSlabTop && i % 4 == 0 && j % 4 == 0 && i > 2 && i < 19 && j > 2 && j < 19;
+}
+
+LabelBlock pitted_slab() {
+  LabelBlock b;
+  b.size = {kSize, kSize, 10};
+  b.spacing = {1, 1, 1.5};
+  b.subdomain.assign(static_cast<std::size_t>(kSize) * kSize * 10, 0);
+  for (int k = 2; k <= kSlabTop; ++k)
+    for (int j = 2; j < kSize - 2; ++j)
+      for (int i = 2; i < kSize - 2; ++i) b.subdomain[at(i, j, k)] = is_pit(i, j, k) ? 0 : 1;
+  return b;
+}
+
+int pits_filled(const CgalMesh& m) {
+  int filled = 0;
+  for (int j = 0; j < kSize; ++j)
+    for (int i = 0; i < kSize; ++i) {
+      if (!is_pit(i, j, kSlabTop)) continue;
+      const Vec3 centre{double(i), double(j), 1.5 * kSlabTop};
+      for (std::size_t t = 0; t < m.tets.size(); ++t)
+        if (is_in_tet(m, t, centre)) {
+          ++filled;
+          break;
+        }
+    }
+  return filled;
+}
+
+CgalMesh mesh_slab(int probe_rounds) {
+  core::detail::CgalQualityPlan plan;
+  plan.lloyd_iterations = 0;
+  plan.perturb_bounds.clear();
+  plan.exude_bound = -1;
+  return core::detail::cgal_mesh_labels(pitted_slab(), frog_criteria(probe_rounds), {{{11, 11, 6}, 12, 0}}, plan, 0);
+}
+
+TEST(VoxelProbe, RefinementAloneBridgesThePits) {
+  EXPECT_GE(pits_filled(mesh_slab(0)), 8);  // the case tests the check
+}
+
+TEST(VoxelProbe, TheCheckOpensThePits) {
+  const CgalMesh m = mesh_slab(3);
+  ASSERT_FALSE(m.probe_points.empty());
+  EXPECT_EQ(pits_filled(m), 0);
 }
 
 TEST(VoxelProbe, SameInputSameMesh) {

@@ -278,11 +278,11 @@ class FunctionalGroups {
 
 //! One 2-D frame: a single-frame file, or one frame of a multi-frame object.
 struct Frame {
-  std::size_t file = 0;   //!< index of its file in the series
-  unsigned number = 0;    //!< 0-based frame in that file
-  std::optional<Vec> position;                           //!< ImagePositionPatient, mm
-  std::optional<std::array<double, 6>> orientation;      //!< ImageOrientationPatient
-  std::optional<std::array<double, 2>> pixel_spacing;    //!< PixelSpacing: between rows, between columns
+  std::size_t file = 0;                                //!< index of its file in the series
+  unsigned number = 0;                                 //!< 0-based frame in that file
+  std::optional<Vec> position;                         //!< ImagePositionPatient, mm
+  std::optional<std::array<double, 6>> orientation;    //!< ImageOrientationPatient
+  std::optional<std::array<double, 2>> pixel_spacing;  //!< PixelSpacing: between rows, between columns
   double slope = 1;
   double intercept = 0;
   int segment = 0;  //!< SEG: ReferencedSegmentNumber
@@ -296,21 +296,31 @@ struct Header {
   unsigned rows = 0, columns = 0, frame_count = 1, samples = 1;
   bool is_mosaic = false;  //!< ImageType holds MOSAIC: Siemens slices tiled in one image
   unsigned bits_allocated = 0, bits_stored = 0, high_bit = 0;  //!< 0: absent
-  bool is_signed_pixels = false;  //!< PixelRepresentation 1
-  double instance = 0;            //!< InstanceNumber, a tie-break only
-  double slice_step = 0;          //!< SpacingBetweenSlices, else SliceThickness (mm); 0: neither
-  double max_fractional = 255;    //!< SEG FRACTIONAL: MaximumFractionalValue
-  bool is_encapsulated = false;   //!< compressed transfer syntax
-  bool is_deflated = false;       //!< the whole data set is deflated: byte offsets are unknown
-  bool has_float_pixels = false;  //!< (Double)FloatPixelData instead of PixelData
-  bool has_positions_by_step = false;  //!< classic multi-frame: frames placed by slice_step
+  bool is_signed_pixels = false;                               //!< PixelRepresentation 1
+  double instance = 0;                                         //!< InstanceNumber, a tie-break only
+  double slice_step = 0;                 //!< SpacingBetweenSlices, else SliceThickness (mm); 0: neither
+  double max_fractional = 255;           //!< SEG FRACTIONAL: MaximumFractionalValue
+  bool is_encapsulated = false;          //!< compressed transfer syntax
+  bool is_deflated = false;              //!< the whole data set is deflated: byte offsets are unknown
+  bool has_float_pixels = false;         //!< (Double)FloatPixelData instead of PixelData
+  bool has_positions_by_step = false;    //!< classic multi-frame: frames placed by slice_step
   std::int64_t pixel_value_offset = -1;  //!< first byte of the PixelData value in the file, -1: unknown
   std::uint64_t pixel_length = 0;        //!< declared PixelData length (0xffffffff: undefined)
   std::string pixel_vr;                  //!< VR of PixelData in explicit-VR files (OB, OW)
   std::uintmax_t file_size = 0;
+  std::int64_t modified_ns = 0;  //!< the file's modification time when the header was read
   std::vector<Frame> frames;
   std::map<int, std::string> segment_labels;  //!< SEG: SegmentNumber -> SegmentLabel
 };
+
+}  // namespace
+
+//! What scan_dicom read: per series, the header of each of its files (as DicomScan::files).
+struct detail::DicomHeaders {
+  std::vector<std::vector<Header>> series;
+};
+
+namespace {
 
 //! "DICM" at byte 128 (Part 10 file) or, for old ACR-NEMA files without preamble, a first tag in
 //! group 0x0008 (or a file meta group 0x0002), little or big endian. Cheap, and keeps GDCM away
@@ -378,7 +388,8 @@ FileDefaults file_defaults(const gdcm::DataSet& ds) {
   d.position = as_vec3(numbers(ds, kImagePosition));
   if (!d.orientation || !d.position) {
     // Nuclear medicine keeps them in DetectorInformationSequence.
-    if (const auto detectors = sequence(ds, kDetectorInformationSequence); detectors && detectors->GetNumberOfItems() > 0) {
+    if (const auto detectors = sequence(ds, kDetectorInformationSequence);
+        detectors && detectors->GetNumberOfItems() > 0) {
       const gdcm::DataSet& item = detectors->GetItem(1).GetNestedDataSet();
       if (!d.orientation) d.orientation = as_orientation(numbers(item, kImageOrientation));
       if (!d.position) d.position = as_vec3(numbers(item, kImagePosition));
@@ -396,9 +407,9 @@ FileDefaults file_defaults(const gdcm::DataSet& ds) {
 //! SpacingBetweenSlices, else SliceThickness, from the pixel measures macro or the top level; mm,
 //! 0 when neither is given. Only used where positions cannot say (one slice, classic multi-frame).
 double slice_step_of(const gdcm::DataSet& ds, const FunctionalGroups& groups) {
-  for (const std::vector<double>& v :
-       {groups.numbers(0, kPixelMeasuresSequence, kSpacingBetweenSlices), groups.numbers(0, kPixelMeasuresSequence, kSliceThickness),
-        numbers(ds, kSpacingBetweenSlices), numbers(ds, kSliceThickness)})
+  for (const std::vector<double>& v : {groups.numbers(0, kPixelMeasuresSequence, kSpacingBetweenSlices),
+                                       groups.numbers(0, kPixelMeasuresSequence, kSliceThickness),
+                                       numbers(ds, kSpacingBetweenSlices), numbers(ds, kSliceThickness)})
     if (!v.empty() && v[0] > 0) return v[0];
   return 0;
 }
@@ -437,7 +448,8 @@ void read_frames(const gdcm::DataSet& ds, Header& h, unsigned count) {
     const std::vector<double> intercept = groups.numbers(f, kPixelValueTransformationSequence, kRescaleIntercept);
     frame.slope = slope.empty() ? defaults.slope : slope[0];
     frame.intercept = intercept.empty() ? defaults.intercept : intercept[0];
-    frame.segment = static_cast<int>(groups.ushort(f, kSegmentIdentificationSequence, kReferencedSegmentNumber).value_or(0));
+    frame.segment =
+        static_cast<int>(groups.ushort(f, kSegmentIdentificationSequence, kReferencedSegmentNumber).value_or(0));
     if (!frame.position && defaults.position)
       frame.position = classic_position(defaults, f, h.frame_count, h.slice_step, h.has_positions_by_step);
     h.frames.push_back(frame);
@@ -449,7 +461,8 @@ void read_segments(const gdcm::DataSet& ds, Header& h) {
   if (!segments) return;
   for (gdcm::SequenceOfItems::SizeType n = 1; n <= segments->GetNumberOfItems(); ++n) {
     const gdcm::DataSet& item = segments->GetItem(n).GetNestedDataSet();
-    if (const auto number = ushort(item, kSegmentNumber)) h.segment_labels[static_cast<int>(*number)] = text(item, kSegmentLabel);
+    if (const auto number = ushort(item, kSegmentNumber))
+      h.segment_labels[static_cast<int>(*number)] = text(item, kSegmentLabel);
   }
 }
 
@@ -465,10 +478,16 @@ unsigned plausible_frames(const Header& h) {
   return static_cast<unsigned>(std::min(static_cast<double>(h.frame_count), std::max(1.0, std::floor(most))));
 }
 
+std::int64_t modified_ns(const struct stat& status) {
+  return static_cast<std::int64_t>(status.st_mtim.tv_sec) * 1000000000 + status.st_mtim.tv_nsec;
+}
+
 //! The header of `path`, or nothing when it is not a DICOM file holding an image (SR, DICOMDIR,
 //! RT structure set, not DICOM at all...). GDCM reads up to the pixel data and skips it.
 //! \throw core::InputError for a damaged file, and for an image header without pixel data
 std::optional<Header> read_header(const std::string& path) {
+  struct stat status {};
+  if (stat(path.c_str(), &status) != 0) return std::nullopt;
   std::ifstream in(path, std::ios::binary);
   if (!in || !has_dicom_signature(in)) return std::nullopt;
   detail::check_dicom_structure(path);
@@ -491,8 +510,8 @@ std::optional<Header> read_header(const std::string& path) {
   h.is_deflated = ts == gdcm::TransferSyntax::DeflatedExplicitVRLittleEndian;
   h.has_float_pixels = ds.FindDataElement(kFloatPixelData) || ds.FindDataElement(kDoubleFloatPixelData);
   if (!h.is_deflated) locate_pixel_data(in, ts, h);
-  std::error_code error;
-  h.file_size = fs::file_size(path, error);
+  h.file_size = static_cast<std::uintmax_t>(status.st_size);
+  h.modified_ns = modified_ns(status);
   if (h.pixel_value_offset < 0 && !h.is_deflated && !h.has_float_pixels) {
     // Rows and Columns with no pixels after them: a slice cut short (at its pixel data, or between
     // the elements of its image module), not another kind of object. Skipping it would leave a
@@ -531,6 +550,13 @@ Header require_header(const std::string& path) {
   return std::move(*h);
 }
 
+//! True when `path` still has the size and modification time it had when `h` was read from it.
+bool is_unchanged(const Header& h) {
+  struct stat status {};
+  return stat(h.path.c_str(), &status) == 0 && S_ISREG(status.st_mode) &&
+         static_cast<std::uintmax_t>(status.st_size) == h.file_size && modified_ns(status) == h.modified_ns;
+}
+
 // ---------------------------------------------------------------------------------------------
 // Slice layout: order, grid and irregularities
 
@@ -556,8 +582,10 @@ struct Axes {
 
 //! Row and column cosines shared by every frame, and the slice normal row x column.
 //! \throw core::InputError when frames disagree or the cosines are not orthonormal
-Axes orientation_of(const std::vector<Header>& headers, const std::vector<Frame>& frames, std::vector<Problem>& problems) {
-  const auto reference = std::find_if(frames.begin(), frames.end(), [](const Frame& f) { return f.orientation.has_value(); });
+Axes orientation_of(const std::vector<Header>& headers, const std::vector<Frame>& frames,
+                    std::vector<Problem>& problems) {
+  const auto reference =
+      std::find_if(frames.begin(), frames.end(), [](const Frame& f) { return f.orientation.has_value(); });
   if (reference == frames.end()) {
     problems.push_back({"no ImageOrientationPatient (0020,0037): axial slices assumed", headers.front().path});
     return {};
@@ -567,9 +595,10 @@ Axes orientation_of(const std::vector<Header>& headers, const std::vector<Frame>
     if (!f.orientation) continue;
     for (int c = 0; c < 6; ++c)
       if (std::abs((*f.orientation)[c] - o[c]) > 1e-4)
-        throw core::InputError("ImageOrientationPatient (0020,0037) differs between the slices of the series (first in " +
-                                   headers[reference->file].path + ")",
-                               {headers[f.file].path});
+        throw core::InputError(
+            "ImageOrientationPatient (0020,0037) differs between the slices of the series (first in " +
+                headers[reference->file].path + ")",
+            {headers[f.file].path});
   }
   const Vec row{o[0], o[1], o[2]}, column{o[3], o[4], o[5]};
   if (std::abs(norm(row) - 1) > 0.01 || std::abs(norm(column) - 1) > 0.01 || std::abs(dot(row, column)) > 0.01)
@@ -585,7 +614,8 @@ Axes orientation_of(const std::vector<Header>& headers, const std::vector<Frame>
 //! PixelSpacing shared by every frame: (between rows, between columns), mm.
 std::array<double, 2> pixel_spacing_of(const std::vector<Header>& headers, const std::vector<Frame>& frames,
                                        std::vector<Problem>& problems) {
-  const auto reference = std::find_if(frames.begin(), frames.end(), [](const Frame& f) { return f.pixel_spacing.has_value(); });
+  const auto reference =
+      std::find_if(frames.begin(), frames.end(), [](const Frame& f) { return f.pixel_spacing.has_value(); });
   if (reference == frames.end()) {
     problems.push_back({"no PixelSpacing (0028,0030): 1 mm assumed", headers.front().path});
     return {1, 1};
@@ -595,7 +625,8 @@ std::array<double, 2> pixel_spacing_of(const std::vector<Header>& headers, const
     if (!f.pixel_spacing) continue;
     for (int c = 0; c < 2; ++c)
       if (std::abs((*f.pixel_spacing)[c] - s[c]) > 1e-4 * s[c])
-        throw core::InputError("PixelSpacing (0028,0030) differs between the slices of the series", {headers[f.file].path});
+        throw core::InputError("PixelSpacing (0028,0030) differs between the slices of the series",
+                               {headers[f.file].path});
   }
   return s;
 }
@@ -622,10 +653,11 @@ std::vector<std::size_t> slice_order(const std::vector<Header>& headers, std::ve
   if (!has_all) {
     std::sort(order.begin(), order.end(), tie_break);
     const double step = headers.front().slice_step > 0 ? headers.front().slice_step : 1.0;
-    problems.push_back({"no ImagePositionPatient (0020,0032): slices ordered by InstanceNumber (0020,0013), " + num(step) +
-                            " mm apart",
+    problems.push_back({"no ImagePositionPatient (0020,0032): slices ordered by InstanceNumber (0020,0013), " +
+                            num(step) + " mm apart",
                         headers.front().path});
-    for (std::size_t k = 0; k < order.size(); ++k) frames[order[k]].position = plus_scaled({0, 0, 0}, axes.normal, static_cast<double>(k) * step);
+    for (std::size_t k = 0; k < order.size(); ++k)
+      frames[order[k]].position = plus_scaled({0, 0, 0}, axes.normal, static_cast<double>(k) * step);
     return order;
   }
   std::vector<double> along(frames.size());
@@ -649,11 +681,12 @@ struct Walk {
 
 //! Places sorted frames on grid steps of `nominal` mm: a gap of about k steps leaves k - 1 empty
 //! slices, a repeated position drops the frame (SEG: frames of other segments share a slice).
-Walk walk_positions(const std::vector<Header>& headers, const std::vector<Frame>& frames, const std::vector<std::size_t>& order,
-                    const std::vector<double>& along, double nominal, bool is_segmentation, Layout& layout) {
+Walk walk_positions(const std::vector<Header>& headers, const std::vector<Frame>& frames,
+                    const std::vector<std::size_t>& order, const std::vector<double>& along, double nominal,
+                    bool is_segmentation, Layout& layout) {
   Walk w;
-  const double same = std::max(1e-4, 0.01 * nominal);     // positions this close are the same slice
-  const double uneven = std::max(1e-4, 0.01 * nominal);   // gap deviation from whole steps worth a word
+  const double same = std::max(1e-4, 0.01 * nominal);    // positions this close are the same slice
+  const double uneven = std::max(1e-4, 0.01 * nominal);  // gap deviation from whole steps worth a word
   double last = along[order[0]];
   layout.slice[order[0]] = 0;
   layout.distinct = 1;
@@ -710,9 +743,10 @@ void report_walk(const Walk& w, double nominal, bool is_segmentation, Layout& la
                                    "; the first of each position kept)",
                                w.duplicate_path});
   if (w.missing > 0 && !is_segmentation) {
-    std::string message = "missing slice: gap of " + num(w.largest_gap) + " mm between the slices at " + num(w.gap_from) +
-                          " and " + num(w.gap_to) + " mm along the slice normal, where the spacing is " + num(nominal) +
-                          " mm; " + std::to_string(w.missing) + (w.missing == 1 ? " slice" : " slices") +
+    std::string message = "missing slice: gap of " + num(w.largest_gap) + " mm between the slices at " +
+                          num(w.gap_from) + " and " + num(w.gap_to) +
+                          " mm along the slice normal, where the spacing is " + num(nominal) + " mm; " +
+                          std::to_string(w.missing) + (w.missing == 1 ? " slice" : " slices") +
                           " filled with the lowest value of the series";
     if (w.gaps > 1) message += " (" + std::to_string(w.gaps) + " gaps)";
     layout.problems.push_back({message, w.gap_path});
@@ -741,11 +775,12 @@ double nominal_step(const Header& first, const std::vector<std::size_t>& order, 
 //! The third grid axis, through the first and the last slice: its unit direction and step (mm).
 //! Positions off that line are a problem; a line that is not the normal (a tilted gantry) gives a
 //! sheared grid, exact but unusual enough to say so.
-std::pair<Vec, double> stack_axis(const std::vector<Frame>& frames, const std::vector<std::size_t>& order, int last_step,
-                                  const Axes& axes, const Header& first, Layout& layout) {
+std::pair<Vec, double> stack_axis(const std::vector<Frame>& frames, const std::vector<std::size_t>& order,
+                                  int last_step, const Axes& axes, const Header& first, Layout& layout) {
   if (last_step == 0) return {axes.normal, first.slice_step > 0 ? first.slice_step : 1.0};
   const Vec& origin = *frames[order[0]].position;
-  const auto last = std::find_if(order.rbegin(), order.rend(), [&](std::size_t f) { return layout.slice[f] == last_step; });
+  const auto last =
+      std::find_if(order.rbegin(), order.rend(), [&](std::size_t f) { return layout.slice[f] == last_step; });
   const Vec span = minus(*frames[*last].position, origin);
   const Vec axis = unit(span);
   const double step = norm(span) / last_step;
@@ -759,8 +794,9 @@ std::pair<Vec, double> stack_axis(const std::vector<Frame>& frames, const std::v
     layout.problems.push_back({"slice positions are not on one line (up to " + num(off_line) + " mm off)", first.path});
   const double tilt = std::acos(std::min(1.0, std::abs(dot(axis, axes.normal)))) * 180 / 3.14159265358979323846;
   if (tilt > 0.01)
-    layout.notes.push_back({"slices are not stacked along their normal (gantry tilt of " + num(tilt) + " degrees): the grid is sheared",
-                            first.path});
+    layout.notes.push_back(
+        {"slices are not stacked along their normal (gantry tilt of " + num(tilt) + " degrees): the grid is sheared",
+         first.path});
   return {axis, step};
 }
 
@@ -829,8 +865,7 @@ void check_headers(const std::vector<Header>& headers) {
                                  std::to_string(h.columns) + " where the other files of the series have " +
                                  std::to_string(typical.rows) + "x" + std::to_string(typical.columns),
                              {h.path});
-    if (h.has_float_pixels)
-      throw core::InputError("float pixel data (7FE0,0008/0009) is not supported", {h.path});
+    if (h.has_float_pixels) throw core::InputError("float pixel data (7FE0,0008/0009) is not supported", {h.path});
     // Read as one image, a mosaic would be one wrong slice: refused until it is unpacked from the CSA
     // header (as dcm2niix does).
     if (h.is_mosaic)
@@ -839,8 +874,9 @@ void check_headers(const std::vector<Header>& headers) {
                                  " image) is not supported; convert it with dcm2niix first",
                              {h.path});
     if (h.samples != 1 || (h.photometric != "MONOCHROME1" && h.photometric != "MONOCHROME2" && !h.photometric.empty()))
-      throw core::InputError("unsupported photometric interpretation " + (h.photometric.empty() ? "(none)" : h.photometric) +
-                                 " (0028,0004) with " + std::to_string(h.samples) +
+      throw core::InputError("unsupported photometric interpretation " +
+                                 (h.photometric.empty() ? "(none)" : h.photometric) + " (0028,0004) with " +
+                                 std::to_string(h.samples) +
                                  " samples per pixel: only greyscale images (MONOCHROME1, MONOCHROME2) are read",
                              {h.path});
     if (is_segmentation(h) != is_segmentation(first))
@@ -853,8 +889,8 @@ void check_size(const core::GridGeometry& g, std::size_t max_voxels, const std::
   const long double count = static_cast<long double>(g.size[0]) * g.size[1] * g.size[2];
   if (count > static_cast<long double>(max_voxels))
     throw core::InputError("volume of " + std::to_string(g.size[0]) + "x" + std::to_string(g.size[1]) + "x" +
-                               std::to_string(g.size[2]) + " voxels exceeds the limit of " + std::to_string(max_voxels) +
-                               " voxels (--max-voxels)",
+                               std::to_string(g.size[2]) + " voxels exceeds the limit of " +
+                               std::to_string(max_voxels) + " voxels (--max-voxels)",
                            {path});
 }
 
@@ -869,13 +905,15 @@ std::uint64_t expected_pixel_bytes(const Header& h, unsigned bits_allocated) {
 void check_not_truncated(const Header& h) {
   if (h.is_encapsulated || h.is_deflated || h.pixel_value_offset < 0 || h.pixel_length == 0xffffffffu) return;
   const std::uint64_t expected = expected_pixel_bytes(h, h.bits_allocated);
-  const std::uint64_t in_file =
-      h.file_size > static_cast<std::uintmax_t>(h.pixel_value_offset) ? h.file_size - static_cast<std::uint64_t>(h.pixel_value_offset) : 0;
+  const std::uint64_t in_file = h.file_size > static_cast<std::uintmax_t>(h.pixel_value_offset)
+                                    ? h.file_size - static_cast<std::uint64_t>(h.pixel_value_offset)
+                                    : 0;
   const std::uint64_t available = std::min(in_file, h.pixel_length);
   if (available < expected)
-    throw core::InputError("truncated pixel data (7FE0,0010): " + std::to_string(available) + " of " + std::to_string(expected) +
-                               " bytes for " + std::to_string(h.columns) + "x" + std::to_string(h.rows) + "x" +
-                               std::to_string(h.frame_count) + " pixels of " + std::to_string(h.bits_allocated) + " bits",
+    throw core::InputError("truncated pixel data (7FE0,0010): " + std::to_string(available) + " of " +
+                               std::to_string(expected) + " bytes for " + std::to_string(h.columns) + "x" +
+                               std::to_string(h.rows) + "x" + std::to_string(h.frame_count) + " pixels of " +
+                               std::to_string(h.bits_allocated) + " bits",
                            {h.path});
   if (h.pixel_length > in_file)
     throw core::InputError("truncated pixel data (7FE0,0010): the element declares " + std::to_string(h.pixel_length) +
@@ -921,7 +959,8 @@ void rescale_into(std::size_t n, Get get, const Rescale& r, float* out) {
   if (r.is_identity()) {
     for (std::size_t i = 0; i < n; ++i) out[i] = static_cast<float>(get(i));
   } else {
-    for (std::size_t i = 0; i < n; ++i) out[i] = static_cast<float>(static_cast<double>(get(i)) * r.slope + r.intercept);
+    for (std::size_t i = 0; i < n; ++i)
+      out[i] = static_cast<float>(static_cast<double>(get(i)) * r.slope + r.intercept);
   }
 }
 
@@ -932,11 +971,14 @@ void convert(const char* data, std::size_t n, const StoredBits& b, const Rescale
   using S = std::make_signed_t<U>;
   const bool is_plain = b.shift == 0 && b.stored == sizeof(U) * 8 && !b.is_inverted;
   if (is_plain && b.is_signed) {
-    rescale_into(n, [&](std::size_t i) { return load<S>(data, i); }, r, out);
+    rescale_into(
+        n, [&](std::size_t i) { return load<S>(data, i); }, r, out);
   } else if (is_plain) {
-    rescale_into(n, [&](std::size_t i) { return load<U>(data, i); }, r, out);
+    rescale_into(
+        n, [&](std::size_t i) { return load<U>(data, i); }, r, out);
   } else {
-    rescale_into(n, [&](std::size_t i) { return stored_value(load<U>(data, i), b); }, r, out);
+    rescale_into(
+        n, [&](std::size_t i) { return stored_value(load<U>(data, i), b); }, r, out);
   }
 }
 
@@ -947,9 +989,12 @@ std::int64_t stored_at(const char* data, std::size_t bit_origin, std::size_t i, 
       const std::size_t bit = bit_origin + i;
       return (static_cast<unsigned char>(data[bit >> 3]) >> (bit & 7)) & 1;
     }
-    case 8: return stored_value(load<std::uint8_t>(data, i), b);
-    case 16: return stored_value(load<std::uint16_t>(data, i), b);
-    default: return stored_value(load<std::uint32_t>(data, i), b);
+    case 8:
+      return stored_value(load<std::uint8_t>(data, i), b);
+    case 16:
+      return stored_value(load<std::uint16_t>(data, i), b);
+    default:
+      return stored_value(load<std::uint32_t>(data, i), b);
   }
 }
 
@@ -1020,14 +1065,15 @@ class Decoder {
     if (image.GetDimension(0) != h.columns || image.GetDimension(1) != h.rows || frames != h.frame_count)
       throw core::InputError("decoded image is " + std::to_string(image.GetDimension(0)) + "x" +
                                  std::to_string(image.GetDimension(1)) + "x" + std::to_string(frames) +
-                                 ", the header (Columns, Rows, NumberOfFrames) says " + std::to_string(h.columns) + "x" +
-                                 std::to_string(h.rows) + "x" + std::to_string(h.frame_count),
+                                 ", the header (Columns, Rows, NumberOfFrames) says " + std::to_string(h.columns) +
+                                 "x" + std::to_string(h.rows) + "x" + std::to_string(h.frame_count),
                              {h.path});
     const gdcm::PixelFormat& pf = image.GetPixelFormat();
     if (pf.GetSamplesPerPixel() != 1)
-      throw core::InputError("unsupported photometric interpretation with " + std::to_string(pf.GetSamplesPerPixel()) +
-                                 " samples per pixel (0028,0002): only greyscale images (MONOCHROME1, MONOCHROME2) are read",
-                             {h.path});
+      throw core::InputError(
+          "unsupported photometric interpretation with " + std::to_string(pf.GetSamplesPerPixel()) +
+              " samples per pixel (0028,0002): only greyscale images (MONOCHROME1, MONOCHROME2) are read",
+          {h.path});
   }
 
   //! The decoded pixels of the whole file. Uncompressed little-endian data is used where GDCM read
@@ -1049,7 +1095,8 @@ class Decoder {
                              {h.path});
     if (scratch_.size() < length) scratch_.resize(length);
     if (!image.GetBuffer(scratch_.data()))
-      throw core::InputError("cannot decode the pixel data (7FE0,0010) of transfer syntax " + h.transfer_syntax, {h.path});
+      throw core::InputError("cannot decode the pixel data (7FE0,0010) of transfer syntax " + h.transfer_syntax,
+                             {h.path});
     if (ts.GetSwapCode() == gdcm::SwapCode::BigEndian && !ts.IsEncapsulated() && allocated == 32 && h.pixel_vr == "OW")
       swap_halves(scratch_.data(), length / 4);
     return scratch_.data();
@@ -1072,13 +1119,15 @@ class Decoder {
     StoredBits b;
     b.allocated = pf.GetBitsAllocated() == 12 ? 16 : pf.GetBitsAllocated();  // 12-bit packed: unpacked to 16
     if (b.allocated != 1 && b.allocated != 8 && b.allocated != 16 && b.allocated != 32)
-      throw core::InputError("unsupported BitsAllocated (0028,0100) " + std::to_string(pf.GetBitsAllocated()), {h.path});
+      throw core::InputError("unsupported BitsAllocated (0028,0100) " + std::to_string(pf.GetBitsAllocated()),
+                             {h.path});
     const bool is_header_usable = h.bits_allocated == b.allocated && h.bits_stored > 0;
     b.stored = is_header_usable ? h.bits_stored : pf.GetBitsStored();
     const unsigned high = is_header_usable ? h.high_bit : pf.GetHighBit();
     if (b.stored == 0 || b.stored > b.allocated || high >= b.allocated || high + 1 < b.stored)
-      throw core::InputError("inconsistent BitsStored (0028,0101) " + std::to_string(b.stored) + " and HighBit (0028,0102) " +
-                                 std::to_string(high) + " for BitsAllocated " + std::to_string(b.allocated),
+      throw core::InputError("inconsistent BitsStored (0028,0101) " + std::to_string(b.stored) +
+                                 " and HighBit (0028,0102) " + std::to_string(high) + " for BitsAllocated " +
+                                 std::to_string(b.allocated),
                              {h.path});
     b.shift = high + 1 - b.stored;
     b.is_signed = pf.GetPixelRepresentation() == 1;
@@ -1131,12 +1180,14 @@ class Decoder {
 
 //! Attributes the user asked to keep (--keep-phi), as "dicom.<Keyword>", from the first file.
 //! \throw core::UsageError for a keyword the DICOM dictionary does not know
-void keep_requested(const std::string& path, const std::vector<std::string>& keywords, std::map<std::string, std::string>& metadata) {
+void keep_requested(const std::string& path, const std::vector<std::string>& keywords,
+                    std::map<std::string, std::string>& metadata) {
   if (keywords.empty()) return;
   detail::check_dicom_structure(path);
   gdcm::Reader reader;
   reader.SetFileName(path.c_str());
-  if (!reader.ReadUpToTag(kPixelData, std::set<gdcm::Tag>{kPixelData})) throw core::InputError("GDCM cannot read this file", {path});
+  if (!reader.ReadUpToTag(kPixelData, std::set<gdcm::Tag>{kPixelData}))
+    throw core::InputError("GDCM cannot read this file", {path});
   gdcm::StringFilter filter;
   filter.SetFile(reader.GetFile());
   const gdcm::DataSet& ds = reader.GetFile().GetDataSet();
@@ -1144,7 +1195,8 @@ void keep_requested(const std::string& path, const std::vector<std::string>& key
   for (const std::string& keyword : keywords) {
     gdcm::Tag tag(0xffff, 0xffff);
     dictionary.GetDictEntryByKeyword(keyword.c_str(), tag);
-    if (tag == gdcm::Tag(0xffff, 0xffff)) throw core::UsageError("unknown DICOM keyword '" + keyword + "' (--keep-phi)");
+    if (tag == gdcm::Tag(0xffff, 0xffff))
+      throw core::UsageError("unknown DICOM keyword '" + keyword + "' (--keep-phi)");
     if (!ds.FindDataElement(tag) || ds.GetDataElement(tag).IsEmpty()) continue;
     metadata["dicom." + keyword] = trimmed(filter.ToString(tag));
   }
@@ -1333,12 +1385,14 @@ DicomScan scan_dicom(const std::vector<std::string>& inputs) {
     by_series[h->series_uid].push_back(std::move(*h));
   }
   if (by_series.empty()) {
-    const std::string where = inputs.size() == 1 ? inputs[0] : inputs[0] + " and " + std::to_string(inputs.size() - 1) + " more";
+    const std::string where =
+        inputs.size() == 1 ? inputs[0] : inputs[0] + " and " + std::to_string(inputs.size() - 1) + " more";
     throw core::InputError(files.empty() ? "no DICOM image found: no files"
                                          : "no DICOM image found among " + std::to_string(files.size()) +
                                                (files.size() == 1 ? " file" : " files"),
                            {where});
   }
+  auto kept = std::make_shared<detail::DicomHeaders>();
   for (auto& [uid, headers] : by_series) {
     DicomSeriesInfo info = describe(headers);
     info.index = static_cast<int>(scan.series.size()) + 1;
@@ -1346,7 +1400,9 @@ DicomScan scan_dicom(const std::vector<std::string>& inputs) {
     std::vector<std::string> paths;
     for (const Header& h : headers) paths.push_back(h.path);
     scan.files.push_back(std::move(paths));
+    kept->series.push_back(std::move(headers));
   }
+  scan.headers = std::move(kept);
   return scan;
 }
 
@@ -1362,7 +1418,8 @@ core::ValueType image_value_type(const std::vector<Header>& headers, const std::
     const Header& h = headers[f.file];
     const double span = std::ldexp(1.0, static_cast<int>(h.bits_stored));
     const double low = h.is_signed_pixels ? -span / 2 : 0, high = h.is_signed_pixels ? span / 2 - 1 : span - 1;
-    const core::ValueType frame_type = detail::image_value_type(low, high, f.slope, f.intercept, options.is_float_image);
+    const core::ValueType frame_type =
+        detail::image_value_type(low, high, f.slope, f.intercept, options.is_float_image);
     if (frame_type == core::ValueType::float32) return frame_type;
     // The narrowest type that holds both (uint8 fits the others; int16 and uint16 need int16's guess).
     if (core::holds(frame_type, type)) {
@@ -1374,12 +1431,31 @@ core::ValueType image_value_type(const std::vector<Header>& headers, const std::
   return type;
 }
 
+//! The headers of series `index`'s files: those the scan read, unless a file has changed since
+//! (then it is read again, checked as in the scan).
+std::vector<Header> series_headers(const DicomScan& scan, int index) {
+  const std::vector<std::string>& files = scan.files[static_cast<std::size_t>(index - 1)];
+  const std::vector<Header>* scanned = nullptr;
+  if (scan.headers && static_cast<std::size_t>(index) <= scan.headers->series.size())
+    scanned = &scan.headers->series[static_cast<std::size_t>(index - 1)];
+  std::vector<Header> headers;
+  headers.reserve(files.size());
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    const bool is_scanned = scanned != nullptr && i < scanned->size() && (*scanned)[i].path == files[i];
+    if (is_scanned && is_unchanged((*scanned)[i])) {
+      headers.push_back((*scanned)[i]);
+    } else {
+      headers.push_back(require_header(files[i]));
+    }
+  }
+  return headers;
+}
+
 core::Volume read_dicom_volume(const DicomScan& scan, int index, const DicomReadOptions& options) {
   silence_gdcm();
   if (index < 1 || index > static_cast<int>(scan.files.size()) || scan.files[index - 1].empty())
     throw core::InputError("no series " + std::to_string(index) + " (" + std::to_string(scan.files.size()) + " found)");
-  std::vector<Header> headers;
-  for (const std::string& path : scan.files[index - 1]) headers.push_back(require_header(path));
+  const std::vector<Header> headers = series_headers(scan, index);
   check_headers(headers);
   std::vector<Frame> frames;
   for (std::size_t i = 0; i < headers.size(); ++i)

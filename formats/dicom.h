@@ -11,6 +11,7 @@
 
 #include <array>
 #include <cstddef>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -30,10 +31,18 @@ struct DicomSeriesInfo {
   std::array<double, 3> spacing{0, 0, 0};  //!< mm; slice spacing from positions
 };
 
+namespace detail {
+struct DicomHeaders;  // dicom.cpp
+}  // namespace detail
+
 struct DicomScan {
   std::vector<DicomSeriesInfo> series;
   std::vector<std::vector<std::string>> files;  //!< per series, the files that hold it
   std::size_t skipped_files = 0;                //!< files that are not DICOM (or hold no image)
+  //! What the scan read of each file's header (checked structure, geometry, pixel layout; nothing
+  //! that identifies the patient), so that reading a series decodes only its pixels. A file whose
+  //! size or modification time has changed since is read again; null: every file is.
+  std::shared_ptr<const detail::DicomHeaders> headers;
 };
 
 //! True for a folder, a DICOMDIR, or a file with the "DICM" preamble (or an old ACR-NEMA-style
@@ -56,7 +65,8 @@ struct DicomReadOptions {
   bool is_float_image = false;
 };
 
-//! Reads series `index` (1-based, as DicomSeriesInfo::index) of `scan` into an `image` volume
+//! Reads series `index` (1-based, as DicomSeriesInfo::index) of `scan` (the headers it holds, its
+//! files' pixels) into an `image` volume
 //! (float scanner values: RescaleSlope/Intercept of each slice or frame applied; MONOCHROME1 stored
 //! values inverted over the stored range first, so that brighter is higher), or, for Modality SEG,
 //! a `labels` volume (BINARY/FRACTIONAL frames mark their ReferencedSegmentNumber, LABELMAP values

@@ -984,6 +984,26 @@ TEST(DicomBadInput, TruncatedPixelData) {
   expect_no_phi(e.message(), "error");
 }
 
+// Reading a series uses the headers its scan read: a file changed since (here cut inside its
+// header, which GDCM would abort on) is read and checked again, never decoded on the scan's word.
+TEST(DicomBadInput, FileChangedAfterTheScanIsCheckedAgain) {
+  test::TempDir dir;
+  Series s;
+  const std::vector<std::string> files = write_series(dir.path(), s);
+  const formats::DicomScan scan = formats::scan_dicom({dir.path()});
+  ASSERT_EQ(scan.series.size(), 1u);
+  const std::string bytes = test::read_file(files[4]);
+  const std::size_t pixels = bytes.rfind(std::string("\xe0\x7f\x10\x00", 4));
+  ASSERT_NE(pixels, std::string::npos);
+  test::write_file(files[4], bytes.substr(0, pixels - 5));  // inside the element before PixelData
+  const core::InputError e = input_error([&] { formats::read_dicom_series(scan, 1, {}); });
+  EXPECT_EQ(e.where().path, files[4]);
+  EXPECT_NE(std::string(e.what()).find("corrupt DICOM file"), std::string::npos) << e.what();
+  // The same file restored: the series reads as a fresh scan reads it.
+  test::write_file(files[4], bytes);
+  expect_series(formats::read_dicom_series(scan, 1, {}), s);
+}
+
 // A slice cut exactly before its PixelData is a whole header without pixels: an error naming the
 // file and where it ends, never a slice skipped in silence (a gap in its series).
 TEST(DicomBadInput, SliceCutBeforeItsPixelDataIsAnErrorNamingIt) {

@@ -173,7 +173,10 @@ class Improver {
     // A boundary flip: these boundary triangles give way to the new ones (outward, outside = 0).
     std::vector<int> removed_faces;
     std::vector<std::array<int, 3>> added_faces;
-    std::array<int, 2> added_face_sides{0, 0};   // (larger, smaller) subdomain of the added faces
+    std::array<int, 2> added_face_sides{0, 0};  // (larger, smaller) subdomain of the added faces
+    // A deleted wedge tet's interface faces (face, subdomain beyond it): each becomes a boundary
+    // face of the subdomain beyond (plan_boundary_flip).
+    std::vector<std::array<int, 2>> exposed_faces;
     std::vector<int> added_subdomain;            // per added tet
     std::array<int, 4> touched{-1, -1, -1, -1};  // vertices whose boundary fan changes
   };
@@ -391,7 +394,7 @@ class Improver {
     }
     if (best.removed.empty()) return false;
     apply(best);
-    if (best.added_faces.empty())
+    if (best.added_faces.empty() && best.exposed_faces.empty())
       ++(best_is_edge ? stats.edge_removals : stats.face_flips);
     else
       ++(best.added_face_sides[1] == 0 ? stats.boundary_flips : stats.interface_flips);
@@ -606,19 +609,51 @@ class Improver {
       for (auto& tri : c.added_faces) std::swap(tri[1], tri[2]);
     c.added_face_sides = {hi, lo};
     const double floor = std::min(old_smallest, options_.min_facet_angle);
+    std::vector<std::array<int, 3>> added;
     for (const auto& tri : c.added_faces) {
-      for (const int f : vertex_faces_[static_cast<std::size_t>(tri[0])]) {  // already on the boundary?
-        std::array<int, 3> x = faces_[static_cast<std::size_t>(f)], y = tri;
-        std::sort(x.begin(), x.end());
-        std::sort(y.begin(), y.end());
-        if (x == y) return false;
+      const int existing = find_face(tri);
+      int beyond = -1;  // the subdomain an exposed interface face leaves
+      if (existing >= 0) {
+        // Already a boundary or interface face: only a wedge, a lone tet between the outer
+        // boundary and another subdomain, may go, its face towards that subdomain becoming part of
+        // the outer boundary. Such tets are left where patches meet, whose vertices never move (the
+        // whole frog's last tets below 20 degrees were tips of one label between another and the
+        // outside).
+        const auto& sides = face_sides_[static_cast<std::size_t>(existing)];
+        const bool is_wedge_face =
+            c.removed.size() == 1 && outer == 0 && sides[1] != 0 && (sides[0] == inner || sides[1] == inner);
+        if (!is_wedge_face) return false;
+        beyond = sides[0] == inner ? sides[1] : sides[0];
       }
       const Vec3 p0 = point(tri[0]), p1 = point(tri[1]), p2 = point(tri[2]);
       if (smallest_triangle_angle(p0, p1, p2) < floor) return false;
-      if (!is_near_patch(p0, p1, p2, hi, lo)) return false;
+      if (beyond < 0) {
+        if (!is_near_patch(p0, p1, p2, hi, lo)) return false;
+        added.push_back(tri);
+        continue;
+      }
+      // The wedge goes only where the labelling puts its centroid outside: the mesh then follows
+      // the labels more closely without it.
+      const auto& q = tets_[static_cast<std::size_t>(c.removed[0])];
+      const Vec3 centre = 0.25 * (point(q[0]) + point(q[1]) + point(q[2]) + point(q[3]));
+      if (options_.subdomain_at(centre) != 0) return false;
+      c.exposed_faces.push_back({existing, beyond});
     }
+    c.added_faces = std::move(added);
     c.touched = {a, b, r0, rn};
     return true;
+  }
+
+  // The boundary or interface face with these corners (any order), -1 if none.
+  int find_face(const std::array<int, 3>& tri) const {
+    std::array<int, 3> want = tri;
+    std::sort(want.begin(), want.end());
+    for (const int f : vertex_faces_[static_cast<std::size_t>(tri[0])]) {
+      std::array<int, 3> x = faces_[static_cast<std::size_t>(f)];
+      std::sort(x.begin(), x.end());
+      if (x == want) return f;
+    }
+    return -1;
   }
 
   const Vec3& point(int v) const { return points_[static_cast<std::size_t>(v)]; }
@@ -687,7 +722,14 @@ class Improver {
     }
     for (const int f : c.removed_faces) remove_face(f);
     for (const auto& tri : c.added_faces) add_face(tri, c.added_face_sides[0], c.added_face_sides[1]);
-    if (!c.added_faces.empty())
+    for (const auto& [f, beyond] : c.exposed_faces) {
+      std::array<int, 3> tri = faces_[static_cast<std::size_t>(f)];
+      // Faces leave the larger of their two subdomains; now `beyond` and the outside.
+      if (face_sides_[static_cast<std::size_t>(f)][0] != beyond) std::swap(tri[1], tri[2]);
+      remove_face(f);
+      add_face(tri, beyond, 0);
+    }
+    if (!c.added_faces.empty() || !c.exposed_faces.empty())
       for (const int v : c.touched)
         if (kind_[static_cast<std::size_t>(v)] != Kind::fixed) reclassify(v);
   }

@@ -16,14 +16,15 @@
 //! triangles unless boundary edge flips are allowed: an edge of the boundary whose tets are all of one
 //! subdomain is then removed as an interior one would be, its ring now open; the two boundary
 //! triangles at it become two across the ring's ends, and the region loses the thin tet between them
-//! (a sliver lying on the surface is simply deleted). An edge on an interface of two subdomains is
-//! removed the same way with both sides retriangulated: the interface moves by the thin tet between
-//! its old and new triangles, which changes sides. Vertices inside a subdomain move freely; a vertex
-//! on one patch moves along it when `subdomain_at` is given, and is put back onto the patch (where
-//! `subdomain_at` changes from one side's subdomain to the other's) after every move. Every change is
-//! accepted only if it raises the smallest angle of the tets it replaces and every tet stays
-//! positive, so the mesh's smallest angle never goes down. Deterministic: the shape smoothing may use
-//! threads (SliverRemovalOptions::threads), with the same result for any count.
+//! (a sliver lying on the surface is simply deleted; so is a wedge between the outside and another
+//! subdomain, a tet with two faces outside and one on an interface, where the labelling puts its
+//! centroid outside: that interface face then becomes the other subdomain's boundary). An edge on an interface of two
+//! subdomains is removed the same way with both sides retriangulated: the interface moves by the thin tet between its
+//! old and new triangles, which changes sides. Vertices inside a subdomain move freely; a vertex on one patch moves
+//! along it when `subdomain_at` is given, and is put back onto the patch (where `subdomain_at` changes from one side's
+//! subdomain to the other's) after every move. Every change is accepted only if it raises the smallest angle of the
+//! tets it replaces and every tet stays positive, so the mesh's smallest angle never goes down. Deterministic: the
+//! shape smoothing may use threads (SliverRemovalOptions::threads), with the same result for any count.
 
 #include <array>
 #include <cstddef>

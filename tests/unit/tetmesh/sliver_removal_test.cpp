@@ -624,3 +624,72 @@ TEST(SliverRemoval, WithoutBoundaryFlipsTheBoundaryStays) {
 }
 
 }  // namespace
+
+// A wedge of subdomain 1 between subdomain 2 and the outside: W = (a, b, x, y) with a right above b,
+// 9.5 degrees at x y (atan(1 / 6)). Below its face (b, x, y) the tet U of subdomain 2, beyond its face (a, x, y)
+// the tet V of subdomain 1. Every vertex stays (corners and creases), so W can only go.
+struct Wedge {
+  std::vector<Vec3> points = {{1, 6, 1}, {1, 6, 0}, {0, 0, 0}, {2, 0, 0}, {1, 0.5, -1.5}, {1, 1.5, 3.3}};
+  static constexpr int a = 0, b = 1, x = 2, y = 3, u = 4, v = 5;
+  Tets tets;
+  std::vector<int> subdomain{1, 2, 1};
+  Wedge() { tets = {positive(points, {a, b, x, y}), positive(points, {b, x, y, u}), positive(points, {a, x, y, v})}; }
+};
+
+// Whether p lies in tet t (its closure).
+bool in_tet(const std::vector<Vec3>& p, const std::array<int, 4>& t, const Vec3& q) {
+  for (int skip = 0; skip < 4; ++skip) {
+    std::array<int, 4> s = t;
+    s[static_cast<std::size_t>(skip)] = -1;
+    std::vector<Vec3> with = p;
+    with.push_back(q);
+    std::replace(s.begin(), s.end(), -1, static_cast<int>(p.size()));
+    if (volume(with, s) < -1e-12) return false;
+  }
+  return true;
+}
+
+TEST(SliverRemoval, AWedgeBetweenASubdomainAndTheOutsideGoesWhereTheLabelsSayOutside) {
+  for (const bool is_labelled_outside : {true, false}) {
+    Wedge w;
+    const std::array<int, 4> wedge = w.tets[0], under = w.tets[1], beyond = w.tets[2];
+    ASSERT_LT(reference_min_dihedral(w.points[0], w.points[1], w.points[2], w.points[3]), 10);
+    ASSERT_GT(smallest_angle(w.points, {w.tets[1], w.tets[2]}), 25);
+    const std::vector<Vec3> original = w.points;
+    core::SliverRemovalOptions options;
+    options.target = 25;
+    options.crease_angle = 1;
+    options.max_surface_distance = 0.3;
+    options.subdomain_at = [&](const Vec3& q) {
+      if (in_tet(original, under, q)) return 2;
+      if (in_tet(original, beyond, q)) return 1;
+      return in_tet(original, wedge, q) && !is_labelled_outside ? 1 : 0;
+    };
+    std::vector<core::BoundaryTriangle> boundary;
+    const core::SliverRemovalStats stats = core::remove_slivers(w.points, w.tets, w.subdomain, options, &boundary);
+    EXPECT_EQ(w.points, original);  // nothing moves
+    if (!is_labelled_outside) {     // the labels hold the wedge: it stays
+      EXPECT_EQ(w.tets.size(), 3u);
+      EXPECT_EQ(stats.boundary_flips, 0u);
+      continue;
+    }
+    ASSERT_EQ(w.tets.size(), 2u);
+    EXPECT_EQ(stats.boundary_flips, 1u);
+    EXPECT_EQ(w.tets, (Tets{under, beyond}));
+    EXPECT_EQ(w.subdomain, (std::vector<int>{2, 1}));
+    EXPECT_GE(stats.min_after, 25);
+    // The boundary is the two tets' eight faces, each out of its own tet: U's face (b, x, y) now
+    // towards the outside, V's face (a, x, y) too.
+    ASSERT_EQ(boundary.size(), 8u);
+    for (const auto& f : boundary) {
+      EXPECT_EQ(f.outer, 0);
+      const std::array<int, 4>& t = f.inner == 2 ? under : beyond;
+      ASSERT_TRUE(f.inner == 1 || f.inner == 2);
+      int apex = -1;
+      for (const int c : t)
+        if (c != f.corners[0] && c != f.corners[1] && c != f.corners[2]) apex = c;
+      ASSERT_GE(apex, 0) << "a face that is not its tet's";
+      EXPECT_LT(volume(w.points, {f.corners[0], f.corners[1], f.corners[2], apex}), 0) << "turned into its tet";
+    }
+  }
+}

@@ -6,12 +6,16 @@ mesher is not asked to keep specks of a few voxels; everything larger is measure
 
 usage: peers_clean.py FROG.mhd LABEL OUT.mhd [MAX_VOXELS (5)]
 """
+import os
 import sys
 
 import numpy as np
 import scipy.ndimage as ndi
 import vtk
-from vtk.util.numpy_support import numpy_to_vtk, vtk_to_numpy
+from vtk.util.numpy_support import numpy_to_vtk
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from frog_image import image  # noqa: E402  (the whole data file, as dcm2vol reads it)
 
 
 def without_small_parts(mask, max_voxels):
@@ -28,12 +32,8 @@ def without_small_parts(mask, max_voxels):
 def main(argv):
     source, label, output = argv[1], int(argv[2]), argv[3]
     max_voxels = int(argv[4]) if len(argv) > 4 else 5
-    reader = vtk.vtkMetaImageReader()
-    reader.SetFileName(source)
-    reader.Update()
-    image = reader.GetOutput()
-    nx, ny, nz = image.GetDimensions()
-    values = vtk_to_numpy(image.GetPointData().GetScalars()).reshape(nz, ny, nx)
+    values, spacing, origin = image(source)
+    nz, ny, nx = values.shape
     mask = values == label
     mask = without_small_parts(mask, max_voxels)
     # Cavities: background parts of at most max_voxels that do not touch the border (the outside is
@@ -42,8 +42,8 @@ def main(argv):
     mask = ~without_small_parts(padded, max_voxels)[1:-1, 1:-1, 1:-1]
     out = vtk.vtkImageData()
     out.SetDimensions(nx, ny, nz)
-    out.SetSpacing(image.GetSpacing())
-    out.SetOrigin(image.GetOrigin())
+    out.SetSpacing(spacing)
+    out.SetOrigin(origin)
     scalars = numpy_to_vtk((mask.astype(np.uint8) * 255).ravel(), deep=1)
     out.GetPointData().SetScalars(scalars)
     writer = vtk.vtkMetaImageWriter()

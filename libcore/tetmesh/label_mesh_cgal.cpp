@@ -407,9 +407,19 @@ class LocalRefiner {
   typename Mesher::Cells_visitor cells_visitor_;
 };
 
+// The complex as plain arrays, each sized exactly before it is filled: on the whole frog the
+// triangulation holds 1.26 GB when this runs, and vectors grown by doubling (up to twice what they
+// hold) and a rehashed vertex map came on top of it.
 CgalMesh extract(const C3t3& c3t3) {
   CgalMesh out;
+  out.tets.reserve(c3t3.number_of_cells_in_complex());
+  out.tet_subdomain.reserve(c3t3.number_of_cells_in_complex());
+  out.points.reserve(c3t3.triangulation().number_of_vertices());
+  out.facets.reserve(c3t3.number_of_facets_in_complex());
+  out.facet_inner.reserve(c3t3.number_of_facets_in_complex());
+  out.facet_outer.reserve(c3t3.number_of_facets_in_complex());
   std::unordered_map<const void*, int> index;
+  index.reserve(c3t3.triangulation().number_of_vertices());
   auto id = [&](Triangulation::Vertex_handle v) {
     auto [it, is_new] = index.emplace(&*v, static_cast<int>(out.points.size()));
     if (is_new) {

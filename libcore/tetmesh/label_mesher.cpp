@@ -14,6 +14,7 @@
 #include "libcore/tetmesh/label_stages/coverage.h"
 #include "libcore/tetmesh/label_stages/criteria.h"
 #include "libcore/tetmesh/label_stages/label_function.h"
+#include "libcore/tetmesh/label_stages/run_length.h"
 #include "libcore/tetmesh/label_stages/seeds.h"
 #include "libcore/tetmesh/label_stages/selection.h"
 #include "libcore/tetmesh/label_stages/thickness.h"
@@ -85,6 +86,9 @@ LabelMeshResult mesh_labels(const Volume& volume, const LabelMeshParams& given, 
   result.surface_error = params.surface_error > 0 ? params.surface_error : voxel / 100;
   result.prepare_seconds = seconds_since(prepare_start);
 
+  // The component ids wait as runs while CGAL's triangulation is built (run_length.h).
+  const Runs component_ids = encode_runs(p.components.id);
+  std::vector<std::int32_t>().swap(p.components.id);
   // Coarser and coarser (every size by one factor) until the mesh has at most max_tets tets: the
   // count goes as the inverse cube of the size inside and the inverse square on the surface, so
   // a factor of the excess' cube root, a little more, fits within a few rounds.
@@ -98,12 +102,13 @@ LabelMeshResult mesh_labels(const Volume& volume, const LabelMeshParams& given, 
     for (std::size_t n = p.seeds.component_seeds; n < p.seeds.points.size(); ++n)
       p.seeds.points[n].min_spacing = 0.7 * criteria.fine_facet_size;
     result.tries.clear();
-    const BestTry best = run_tries(p.selection, g, criteria, p.seeds.points, params, result.surface_error, result);
+    BestTry best = run_tries(p.selection, g, criteria, p.seeds.points, params, result.surface_error, result);
     const std::size_t tets = best.mesh.tets.size();
     result.size_rounds = round + 1;
     if (params.max_tets == 0 || tets <= params.max_tets || round == kMaxSizeRounds - 1) {
       result.initial_points = best.mesh.initial_points;
       assemble(best, p.selection, result);
+      p.components.id = decode_runs(component_ids);
       const std::vector<std::size_t> covered = covered_voxels(best.mesh, p.selection.block, p.components);
       const std::vector<ComponentDistance> distances =
           component_distances(best.mesh, p.selection.block, p.components, p.is_dropped, params.threads);

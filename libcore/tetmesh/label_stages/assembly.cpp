@@ -6,12 +6,12 @@
 
 namespace core::label_stages {
 
-void assemble(const BestTry& best, const Selection& s, LabelMeshResult& result) {
+void assemble(BestTry& best, const Selection& s, LabelMeshResult& result) {
   TetMesh& mesh = result.mesh;
   mesh = TetMesh{};
   result.boundary = SurfaceMesh{};
-  mesh.points = best.world.points;
-  mesh.tets = best.world.tets;
+  mesh.points = std::move(best.world.points);
+  mesh.tets = std::move(best.world.tets);
   mesh.n_tet_attributes = 1;
   mesh.tet_attributes.reserve(mesh.tets.size());
   for (const int sub : best.mesh.tet_subdomain)

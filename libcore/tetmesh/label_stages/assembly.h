@@ -8,7 +8,8 @@
 namespace core::label_stages {
 
 //! Sets `result.mesh` (tets with their label, faces into the mesh as TetGen's) and
-//! `result.boundary` (each triangle once, outward from the larger label of its two sides).
-void assemble(const BestTry& best, const Selection& s, LabelMeshResult& result);
+//! `result.boundary` (each triangle once, outward from the larger label of its two sides). The
+//! world mesh's points and tets are moved into the result (best.world is left without them).
+void assemble(BestTry& best, const Selection& s, LabelMeshResult& result);
 
 }  // namespace core::label_stages

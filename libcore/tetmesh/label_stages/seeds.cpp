@@ -7,7 +7,7 @@
 #include <set>
 
 #include "libcore/tetmesh/label_stages/block_index.h"
-#include "libcore/volume/distance_transform.h"
+#include "libcore/tetmesh/label_stages/cavities.h"
 
 namespace core::label_stages {
 
@@ -21,22 +21,12 @@ Seeds make_seeds(const LabelBlock& b, const Components& c, const std::vector<boo
     if (!is_dropped[k])
       seeds.points.push_back(
           {local_of(b, c.deepest[k]), (std::sqrt(static_cast<double>(c.depth[k])) + 2) * max_spacing});
-  // Every cavity (component 0 is the outside), from its voxel farthest from the labels.
-  Components cavities = find_components(b, /*of_background=*/true);
-  if (cavities.voxels.size() > 1) {
-    std::vector<std::uint8_t> is_label(b.subdomain.size(), 0);
-    for (std::size_t n = 0; n < b.subdomain.size(); ++n) is_label[n] = b.subdomain[n] != 0;
-    const std::vector<std::int32_t> to_label = squared_distances(is_label, b.size, threads);
-    for (std::size_t n = 0; n < b.subdomain.size(); ++n) {
-      const std::int32_t id = cavities.id[n];
-      if (id > 0 && to_label[n] > cavities.depth[static_cast<std::size_t>(id)])
-        cavities.depth[static_cast<std::size_t>(id)] = to_label[n], cavities.deepest[static_cast<std::size_t>(id)] = n;
-    }
-    for (std::size_t k = 1; k < cavities.voxels.size(); ++k)
-      seeds.points.push_back(
-          {local_of(b, cavities.deepest[k]), (std::sqrt(static_cast<double>(cavities.depth[k])) + 2) * max_spacing});
-    seeds.cavities = cavities.voxels.size() - 1;
-  }
+  // Every cavity, from its voxel farthest from the labels.
+  const Cavities cavities = find_cavities(b, threads);
+  for (std::size_t k = 0; k < cavities.deepest.size(); ++k)
+    seeds.points.push_back(
+        {local_of(b, cavities.deepest[k]), (std::sqrt(static_cast<double>(cavities.depth[k])) + 2) * max_spacing});
+  seeds.cavities = cavities.deepest.size();
   seeds.component_seeds = seeds.points.size();
   std::set<std::array<int, 3>> cells;
   for (std::size_t n = 0; n < is_thin.size(); ++n) {

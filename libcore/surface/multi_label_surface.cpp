@@ -214,7 +214,16 @@ class Builder {
       segments.push_back(is_left ? Segment{p, q, mine, other} : Segment{p, q, other, mine});
     };
     const bool is_ambiguous = n_distinct == 2 && l[0] == l[2] && l[1] == l[3];
-    if (n_distinct == 2 && !is_ambiguous) {
+    // Two labels on one diagonal, background on the other (A 0 B 0): the background stays joined
+    // and A's and B's corners are cut off, as each one's own marching-cubes surface cuts it; A and B
+    // do not meet on the face. (With a label C in place of the background, joining C takes C as far
+    // from its own surface as a meeting point takes A and B: the meeting point stays.)
+    const bool is_joined_diagonal = n_distinct == 3 && ((l[0] == l[2] && l[0] == 0) || (l[1] == l[3] && l[1] == 0));
+    if (is_joined_diagonal) {
+      for (int n = l[0] == l[2] ? 1 : 0; n < 4; n += 2)
+        add(use_edge(edge[static_cast<std::size_t>((n + 3) % 4)]), use_edge(edge[static_cast<std::size_t>(n)]), n,
+            l[static_cast<std::size_t>((n + 1) % 4)]);
+    } else if (n_distinct == 2 && !is_ambiguous) {
       int first = -1, second = -1;
       for (int n = 0; n < 4; ++n)
         if (l[static_cast<std::size_t>(n)] != l[static_cast<std::size_t>((n + 1) % 4)])

@@ -17,8 +17,11 @@
 //! contour separating
 //!   the face's labels runs through the midpoints of its edges (a face with two
 //!   labels as a marching-cubes face, the same rule on ambiguous faces; a face
-//!   with three or four labels meets at one point, the mean of its edge
-//!   midpoints, shared with the cube on the other side). Each connected piece
+//!   with two labels on one diagonal and the background on the other (A 0 B 0)
+//!   keeps the background joined and cuts A's and B's corners off as their own
+//!   surfaces do, so A and B do not meet there; any other face with three or
+//!   four labels meets at one point, the mean of its edge midpoints, shared
+//!   with the cube on the other side). Each connected piece
 //!   of the cube's face contours is joined to one new point inside the cube,
 //!   the mean of its edge midpoints, by a fan of triangles. A face's contour
 //!   depends on that face's corners only, so neighbouring cubes agree and every

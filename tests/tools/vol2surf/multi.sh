@@ -64,3 +64,27 @@ expect_failure 2 '^vol2surf: error: label 7 is not in the volume \(labels presen
   vol2surf boxes.vdb --labels 1,7 -o bad.ply
 expect_failure 1 '^vol2surf: error: .*--iso' vol2surf boxes.vdb --all-labels --iso 2 -o bad.ply
 [ ! -e bad.ply ] || fail "an output was left behind"
+
+# Two labels on opposite corners of a face in a block of background (1 0 / 0 2): the background
+# stays joined and the two corners are cut off as their own marching-cubes surfaces cut them (the
+# same volumes, to rounding); they do not meet at all (no junction, no interface). In a block of a
+# third label (1 3 / 3 2) the three meet at the face's centre, as joining label 3 would take it
+# as far from its own surface.
+for other in 0 3; do
+  "$PY" -c "import sys; sys.path.insert(0, '$MEDMESH_SOURCE_DIR/tests/tools'); from mha import write_mha, grid
+write_mha('diagonal$other.mha', (4, 4, 3), grid((4, 4, 3), lambda i, j, k: {(1, 1, 1): 1, (2, 2, 1): 2}.get((i, j, k), $other)), 'MET_UCHAR')"
+  dcm2vol diagonal$other.mha --labels -o diagonal$other.vdb -q
+  vol2surf diagonal$other.vdb --all-labels -o diagonal$other.ply --json >diagonal$other.json
+  [ "$(json diagonal$other.json "j['closed'] and j['mismatched_edges'] == 0")" = True ] ||
+    fail "diagonal $other: not closed: $(cat diagonal$other.json)"
+done
+for label in 1 2; do
+  vol2surf diagonal0.vdb --label $label --pad -o diagonal0.$label.ply --json >diagonal0.$label.json
+  near "$(json diagonal0.json "[m['enclosed_volume'] for m in j['materials'] if m['label'] == $label][0]")" \
+    "$(json diagonal0.$label.json "j['enclosed_volume']")" 1e-9 ||
+    fail "label $label's corner is not cut off as its own surface cuts it: $(cat diagonal0.json)"
+done
+[ "$(json diagonal0.json "j['junction_edges'] == 0 and j['interface_triangles'] == 0")" = True ] ||
+  fail "labels 1 and 2 meet across background: $(cat diagonal0.json)"
+[ "$(json diagonal3.json "j['junction_edges'] > 0 and j['junction_corners'] > 0")" = True ] ||
+  fail "labels 1, 2 and 3 do not meet: $(cat diagonal3.json)"

@@ -62,7 +62,7 @@ int subdomain_at(const LabelBlock& block, const Vec3& local) {
 
 namespace core::label_stages {
 
-std::vector<std::uint8_t> voxel_strengths(const detail::LabelBlock& b, double min_thin_fraction) {
+std::vector<std::uint8_t> voxel_strengths(const detail::LabelBlock& b, double min_thin_fraction, bool with_crevices) {
   std::vector<std::uint8_t> code(b.subdomain.size(), 0);
   const std::size_t nx = static_cast<std::size_t>(b.size[0]), ny = static_cast<std::size_t>(b.size[1]),
                     nz = static_cast<std::size_t>(b.size[2]);
@@ -111,6 +111,33 @@ std::vector<std::uint8_t> voxel_strengths(const detail::LabelBlock& b, double mi
   for (std::size_t n = 0; n < code.size(); ++n) {
     const std::uint8_t v = b.subdomain[n];
     if (code[n] != 0 && static_cast<double>(thin[v]) < min_thin_fraction * static_cast<double>(voxels[v])) code[n] = 0;
+  }
+  if (with_crevices) {
+    // A crevice between strengthened voxels (background one voxel wide, with labels on two opposite
+    // sides) would be pushed shut from both walls and its end: its own thin voxels count their convex
+    // edges too, where a strengthened voxel is a 6-neighbour.
+    for (std::size_t k = 1; k + 1 < nz; ++k)
+      for (std::size_t j = 1; j + 1 < ny; ++j)
+        for (std::size_t i = 1; i + 1 < nx; ++i) {
+          const std::size_t n = i + step[1] * j + step[2] * k;
+          if (b.subdomain[n] != 0 || foreign[n] == 0) continue;
+          bool is_beside = false;
+          for (int a = 0; a < 3; ++a)
+            for (const std::size_t m : {n - step[a], n + step[a]})
+              is_beside = is_beside || (code[m] != 0 && b.subdomain[m] != 0);
+          if (!is_beside) continue;
+          bool is_thin = true;
+          for (int dk = -1; dk <= 1 && is_thin; ++dk)
+            for (int dj = -1; dj <= 1 && is_thin; ++dj)
+              for (int di = -1; di <= 1 && is_thin; ++di) {
+                const std::size_t m = n + static_cast<std::size_t>(di) + static_cast<std::size_t>(dj) * step[1] +
+                                      static_cast<std::size_t>(dk) * step[2];
+                is_thin = foreign[m] != 0 || b.subdomain[m] != 0;
+              }
+          if (!is_thin) continue;
+          const int fx = foreign[n] & 3, fy = (foreign[n] >> 2) & 3, fz = foreign[n] >> 4;
+          code[n] = static_cast<std::uint8_t>(fx * fy + fy * fz + fz * fx);
+        }
   }
   return code;
 }

@@ -35,7 +35,12 @@ namespace core::label_stages {
 //!   corner, 4 in a one-voxel vessel, 8 at its end, 12 for a lone voxel. Only thin voxels (no interior
 //!   voxel of their subdomain in the 3x3x3 cube around) of labels with at least `min_thin_fraction`
 //!   of their voxels thin get a code; everything else, the background and the block's outer layer
-//!   keep 0.
-std::vector<std::uint8_t> voxel_strengths(const detail::LabelBlock& b, double min_thin_fraction);
+//!   keep 0. With `with_crevices`, thin background voxels (a crevice or pit one or two voxels wide)
+//!   that are 6-neighbours of a coded labelled voxel get their own code the
+//!   same way: the strengthened walls of a crevice between thin parts would otherwise push it shut
+//!   (the frog's blood and nerve: their surfaces up to 1.06 mm from their marching-cubes surfaces
+//!   where a one-voxel crevice ends).
+std::vector<std::uint8_t> voxel_strengths(const detail::LabelBlock& b, double min_thin_fraction,
+                                          bool with_crevices = true);
 
 }  // namespace core::label_stages

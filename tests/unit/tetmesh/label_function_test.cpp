@@ -141,6 +141,42 @@ TEST(VoxelStrengths, GainScalesTheExcess) {
   EXPECT_EQ(core::detail::subdomain_at(b, {1.72, 1, 1}), 1);
 }
 
+// Background volume (subdomain_at 0) in the box [lo, hi] of voxel centres, sampled s^3 per voxel.
+double open_volume(const LabelBlock& b, const double lo[3], const double hi[3], int s) {
+  double volume = 0;
+  const double step = 1.0 / s;
+  for (double z = lo[2] + step / 2; z < hi[2]; z += step)
+    for (double y = lo[1] + step / 2; y < hi[1]; y += step)
+      for (double x = lo[0] + step / 2; x < hi[0]; x += step)
+        if (core::detail::subdomain_at(b, {x, y, z}) == 0) volume += step * step * step;
+  return volume;
+}
+
+TEST(VoxelStrengths, CrevicesBetweenThinWallsStayOpen) {
+  // A ring of one-voxel walls (x, y 3..5 but the centre) two voxels tall (z 3..4) on a one-voxel
+  // floor (4, 4, 2): a pit one voxel wide and two deep, open at the top. The walls' lower voxels have
+  // a convex edge each (background below them), so they are strengthened and push into the pit.
+  const auto b0 = block_of(9, [](int i, int j, int k) {
+    if (k == 2) return i == 4 && j == 4;
+    return k >= 3 && k <= 4 && i >= 3 && i <= 5 && j >= 3 && j <= 5 && !(i == 4 && j == 4);
+  });
+  const auto with = core::label_stages::voxel_strengths(b0, 0);
+  const auto without = core::label_stages::voxel_strengths(b0, 0, false);
+  EXPECT_EQ(code_at(b0, with, 3, 4, 3), 2);                              // a wall's lower voxel: 2x1
+  EXPECT_EQ(code_at(b0, with, 3, 4, 3), code_at(b0, without, 3, 4, 3));  // the walls keep theirs
+  EXPECT_EQ(code_at(b0, without, 4, 4, 3), 0);
+  EXPECT_EQ(code_at(b0, with, 4, 4, 3), 8);  // the pit's bottom: 2x2 + 2x1 + 1x2
+  // The pit's background within its voxels (x, y 3.5..4.5, z 2.5..4.5: 2 voxels).
+  const double lo[3] = {3.5, 3.5, 2.5}, hi[3] = {4.5, 4.5, 4.5};
+  auto plain = b0, strong = b0, open = b0;
+  strong.strength = without;
+  open.strength = with;
+  const double v_plain = open_volume(plain, lo, hi, 16), v_strong = open_volume(strong, lo, hi, 16),
+               v_open = open_volume(open, lo, hi, 16);
+  EXPECT_LT(v_strong, v_plain) << "the walls' strengths narrow the pit";
+  EXPECT_GT(v_open, v_strong) << "plain " << v_plain << ", strong " << v_strong;
+}
+
 struct Shape {
   const char* name;
   int n;

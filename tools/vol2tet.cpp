@@ -59,7 +59,9 @@ core::cli::Spec spec() {
             "upper bound on tet circumradii, mm (default: from --size); L=S sets it for label L, repeatable")
       .option("grading", kDefaults.grading,
               "growth of the cell size with the distance to the nearest tissue boundary, mm per mm, in [0, 1] "
-              "(0 = uniform): fewer tets inside big tissues, the same sizes at the boundary")
+              "(0 = uniform): fewer tets inside big tissues, the same sizes at the boundary (few on the frog, whose "
+              "tets lie "
+              "mostly at the surface: 0.8% fewer on the whole frog at 0.5)")
       .option("max-cell-factor", kDefaults.max_cell_factor,
               "graded cells stop at this multiple of the cell size, at least 1")
       .option("min-dihedral", kDefaults.min_dihedral,

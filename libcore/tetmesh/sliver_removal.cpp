@@ -179,6 +179,7 @@ class Improver {
     std::vector<std::array<int, 2>> exposed_faces;
     std::vector<int> added_subdomain;            // per added tet
     std::array<int, 4> touched{-1, -1, -1, -1};  // vertices whose boundary fan changes
+    bool is_edge = false;                        // an edge removal, else a 2-3 flip
   };
 
   // The tet's distance from the wanted range of dihedral angles, as an angle (see
@@ -378,27 +379,78 @@ class Improver {
   // --- topological changes ---
 
   bool improve_topology(int t, SliverRemovalStats& stats, bool is_interior_only = false) {
+    Change best = best_topology_change(t, is_interior_only);
+    if (best.removed.empty()) return false;
+    take(best, stats);
+    return true;
+  }
+
+  // Of the removals of t's six edges and the flips of its four faces, the one whose new tets are
+  // best (a deletion leaves none: its smallest angle counts as infinite); first found on ties. None
+  // (nothing removed) when none gains. Reads only the tets at t's corners and their points.
+  Change best_topology_change(int t, bool is_interior_only) const {
     Change best;
-    bool best_is_edge = false;
-    // Of the removals of t's six edges and the flips of its four faces, the one whose new tets are
-    // best (a deletion leaves none: its smallest angle counts as infinite); first found on ties.
     const std::array<int, 4> q = tets_[static_cast<std::size_t>(t)];
     for (const auto& e : kEdge) {
       Change c =
           plan_edge_removal(q[static_cast<std::size_t>(e[0])], q[static_cast<std::size_t>(e[1])], t, is_interior_only);
-      if (c.new_min > c.old_min + kMinGain && c.new_min > best.new_min) best = std::move(c), best_is_edge = true;
+      if (c.new_min > c.old_min + kMinGain && c.new_min > best.new_min) best = std::move(c), best.is_edge = true;
     }
     for (int f = 0; f < 4; ++f) {
       Change c = plan_face_flip(t, f);
-      if (c.new_min > c.old_min + kMinGain && c.new_min > best.new_min) best = std::move(c), best_is_edge = false;
+      if (c.new_min > c.old_min + kMinGain && c.new_min > best.new_min) best = std::move(c), best.is_edge = false;
     }
-    if (best.removed.empty()) return false;
-    apply(best);
-    if (best.added_faces.empty() && best.exposed_faces.empty())
-      ++(best_is_edge ? stats.edge_removals : stats.face_flips);
+    return best;
+  }
+
+  void take(const Change& c, SliverRemovalStats& stats) {
+    apply(c);
+    if (c.added_faces.empty() && c.exposed_faces.empty())
+      ++(c.is_edge ? stats.edge_removals : stats.face_flips);
     else
-      ++(best.added_face_sides[1] == 0 ? stats.boundary_flips : stats.interface_flips);
-    return true;
+      ++(c.added_face_sides[1] == 0 ? stats.boundary_flips : stats.interface_flips);
+  }
+
+  // The interior flips of the shape smoothing on `poor` (worst first), each taken when it raises
+  // the smallest quality of the tets it replaces and both are below `below`; returns the flips.
+  // The threads plan them in batches from the mesh as it is (best_topology_change), then the plans
+  // are taken in order; a plan is the one the tet would get at its turn as long as no tet at its
+  // corners has changed since, else it is made again then. Same flips as one by one, for any count.
+  std::size_t flip_poor_tets(const std::vector<int>& poor, double below, SliverRemovalStats& stats) {
+    std::size_t flips = 0;
+    auto is_poor = [&](int t) {
+      return alive_[static_cast<std::size_t>(t)] && quality_[static_cast<std::size_t>(t)] < below;
+    };
+    if (options_.threads <= 1) {
+      for (const int t : poor)
+        if (is_poor(t) && improve_topology(t, stats, /*is_interior_only=*/true)) ++flips;
+      return flips;
+    }
+    // A batch's flips stale the plans of the poor tets around them: batches of one poor tet per 256
+    // tets of the mesh keep most plans fresh (on the frog's kidney 95%, against half with 4096).
+    const std::size_t batch = std::clamp<std::size_t>(tets_.size() / 256, 64, 16384);
+    std::vector<Change> plans;
+    for (std::size_t start = 0; start < poor.size(); start += batch) {
+      const std::size_t end = std::min(poor.size(), start + batch);
+      const std::uint32_t planned_at = ++clock_;
+      plans.assign(end - start, Change{});
+      parallel_for(end - start, options_.threads, 16, [&](std::size_t begin, std::size_t stop) {
+        for (std::size_t k = begin; k < stop; ++k)
+          if (is_poor(poor[start + k])) plans[k] = best_topology_change(poor[start + k], /*is_interior_only=*/true);
+      });
+      for (std::size_t k = start; k < end; ++k) {
+        const int t = poor[k];
+        if (!is_poor(t)) continue;
+        bool is_fresh = true;
+        for (const int v : tets_[static_cast<std::size_t>(t)])
+          is_fresh = is_fresh && star_changed_at_[static_cast<std::size_t>(v)] < planned_at;
+        const Change c = is_fresh ? std::move(plans[k - start]) : best_topology_change(t, /*is_interior_only=*/true);
+        if (c.removed.empty()) continue;
+        take(c, stats);
+        ++flips;
+      }
+    }
+    return flips;
   }
 
   // Shewchuk's edge removal: the ring of vertices around an interior edge (a, b) is triangulated so
@@ -1007,10 +1059,7 @@ class Improver {
                  ? quality_[static_cast<std::size_t>(a)] < quality_[static_cast<std::size_t>(b)]
                  : a < b;
     });
-    for (const int t : poor)
-      if (alive_[static_cast<std::size_t>(t)] && quality_[static_cast<std::size_t>(t)] < flip_below &&
-          improve_topology(t, stats, /*is_interior_only=*/true))
-        ++moves;
+    moves += flip_poor_tets(poor, flip_below, stats);
     stats.shape_moves += moves;
     return moves;
   }

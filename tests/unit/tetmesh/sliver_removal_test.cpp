@@ -693,3 +693,34 @@ TEST(SliverRemoval, AWedgeBetweenASubdomainAndTheOutsideGoesWhereTheLabelsSayOut
     }
   }
 }
+
+// The shape smoothing's threads (vertex classes, flip plans) change nothing: a TetGen ball without
+// quality switches, full of slivers and poor tets, comes out the same for 1, 2 and 3 threads.
+TEST(SliverRemoval, SameMeshForAnyThreadCount) {
+  const SphereMesh original = tetgen_sphere(3, "pYa2O0");
+  std::vector<Vec3> points_one;
+  Tets tets_one;
+  core::SliverRemovalStats stats_one;
+  for (const int threads : {1, 2, 3}) {
+    SphereMesh m = original;
+    std::vector<int> subdomain(m.tets.size(), 1);
+    core::SliverRemovalOptions options;
+    options.target = 25;
+    options.shape_passes = 3;
+    options.subdomain_at = inside_sphere;
+    options.projection_tolerance = 1e-6;
+    options.max_surface_distance = 0.5;
+    options.threads = threads;
+    const core::SliverRemovalStats stats = core::remove_slivers(m.points, m.tets, subdomain, options);
+    if (threads == 1) {
+      ASSERT_GT(stats.shape_moves, 100u);  // the flips of the poor tets are planned in batches of 64
+      ASSERT_GT(stats.edge_removals + stats.face_flips, 64u);
+      points_one = m.points, tets_one = m.tets, stats_one = stats;
+      continue;
+    }
+    EXPECT_EQ(m.points, points_one) << threads << " threads";
+    EXPECT_EQ(m.tets, tets_one) << threads << " threads";
+    EXPECT_EQ(stats.edge_removals, stats_one.edge_removals);
+    EXPECT_EQ(stats.shape_moves, stats_one.shape_moves);
+  }
+}

@@ -14,6 +14,7 @@
 #include <type_traits>
 
 #include "formats/vdb_check_detail.h"
+#include "formats/vdb_store_detail.h"
 #include "libcore/errors.h"
 #include "libcore/io/atomic_output.h"
 #include "libcore/io/log.h"
@@ -322,7 +323,6 @@ core::Volume read_vdb(const std::string& path) {
 
 void write_vdb(const core::Volume& volume, std::ostream& out, const VdbWriteOptions& options) {
   core::ensure_openvdb();
-  const openvdb::GridBase::ConstPtr grid = core::VdbAccess::grid(volume);
   const core::GridGeometry& g = volume.geometry();
 
   openvdb::MetaMap meta;
@@ -339,13 +339,24 @@ void write_vdb(const core::Volume& volume, std::ostream& out, const VdbWriteOpti
   meta.insertMeta("direction", openvdb::StringMetadata(direction_text(g.direction)));
 
   try {
-    openvdb::GridCPtrVec grids{grid->copyGridReplacingMetadata(meta)};
+    // A volume still in its builder's store is streamed from it: the grid is never built.
+    const core::LeafStore* store = core::VdbAccess::pending_store(volume);
+    if (store && !detail::is_streamable(*store)) store = nullptr;
+    openvdb::GridCPtrVec grids;
+    if (!store) grids.push_back(core::VdbAccess::grid(volume)->copyGridReplacingMetadata(meta));
+    auto write_file = [&](std::ostream& os) {
+      if (store) {
+        detail::write_stored_volume(*store, meta, os);
+      } else {
+        openvdb::io::Stream(os).write(grids);
+      }
+    };
     if (options.is_seekable) {
       // Straight to the file, hashed on the way; the UUID is written over OpenVDB's random one last.
       const std::streampos start = out.tellp();
       TailHasher hasher(out.rdbuf());
       std::ostream through(&hasher);
-      openvdb::io::Stream(through).write(grids);
+      write_file(through);
       through.flush();
       if (!is_uuid_at(hasher.header(), uuid_at))
         throw core::OutputError("unexpected VDB header layout (no UUID at byte 21)");
@@ -357,7 +368,7 @@ void write_vdb(const core::Volume& volume, std::ostream& out, const VdbWriteOpti
       return;
     }
     std::ostringstream buffer(std::ios::binary);
-    openvdb::io::Stream(buffer).write(grids);
+    write_file(buffer);
     std::string bytes = buffer.str();
     make_uuid_deterministic(bytes);
     out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));

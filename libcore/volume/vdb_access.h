@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -14,6 +15,8 @@
 #include "libcore/volume/volume.h"
 
 namespace core {
+
+class LeafStore;
 
 //! Grids of 8- and 16-bit integer images. OpenVDB 10 has no such standard grid: these are its
 //! standard 5-4-3 tree on another value type, registered by ensure_openvdb() under OpenVDB's own
@@ -48,6 +51,12 @@ struct VdbAccess {
   //! \throw InputError for another grid type or a singular geometry
   static Volume make(openvdb::GridBase::Ptr grid, const GridGeometry& geometry,
                      std::map<std::string, std::string> metadata);
+  //! A volume whose values stay in `store` until its grid is first asked for (grid() builds it).
+  static Volume make(std::unique_ptr<LeafStore> store, const GridGeometry& geometry,
+                     std::map<std::string, std::string> metadata);
+  //! The store of a volume whose grid has not been built yet, else null: the .vdb writer streams it
+  //! (leaf_store.h). Valid until the grid is built.
+  static const LeafStore* pending_store(const Volume& volume);
 
   //! The affine index -> world transform of `geometry`: world = origin + direction diag(spacing) ijk.
   //! \throw InputError when the matrix is singular or not finite

@@ -11,6 +11,7 @@
 
 #include "libcore/errors.h"
 #include "libcore/util/loader_pages.h"
+#include "libcore/volume/leaf_store.h"
 #include "libcore/volume/vdb_access.h"
 
 namespace core {
@@ -20,7 +21,25 @@ struct Volume::Impl {
   ValueType type = ValueType::float32;
   GridGeometry geometry;
   std::map<std::string, std::string> metadata;
-  openvdb::GridBase::Ptr grid;  // of `type`
+  // Of `type`. A volume from VolumeBuilder holds its values in `store` until the grid is asked for
+  // (the .vdb writer streams the store without building the grid).
+  mutable openvdb::GridBase::Ptr grid;
+  mutable std::unique_ptr<LeafStore> store;
+  mutable std::mutex mutex;
+
+  const openvdb::GridBase::Ptr& materialized() const {
+    std::lock_guard<std::mutex> lock(mutex);
+    if (!grid) {
+      grid = store->take_grid();
+      store.reset();
+      grid->setTransform(VdbAccess::transform_of(geometry));
+    }
+    return grid;
+  }
+  const LeafStore* pending() const {
+    std::lock_guard<std::mutex> lock(mutex);
+    return grid ? nullptr : store.get();
+  }
 };
 
 const char* name_of(ValueType type) {
@@ -192,7 +211,7 @@ Volume::Volume(const Volume& other) : impl_(std::make_unique<Impl>()) {
   impl_->type = other.impl_->type;
   impl_->geometry = other.impl_->geometry;
   impl_->metadata = other.impl_->metadata;
-  impl_->grid = other.impl_->grid->deepCopyGrid();
+  impl_->grid = other.impl_->materialized()->deepCopyGrid();
 }
 
 Volume& Volume::operator=(const Volume& other) {
@@ -244,16 +263,22 @@ const GridGeometry& Volume::geometry() const { return impl_->geometry; }
 
 void Volume::set_geometry(const GridGeometry& geometry) {
   auto transform = VdbAccess::transform_of(geometry);
-  impl_->grid->setTransform(transform);
+  if (!impl_->pending()) impl_->grid->setTransform(transform);
   impl_->geometry = geometry;
 }
 
 const std::map<std::string, std::string>& Volume::metadata() const { return impl_->metadata; }
 std::map<std::string, std::string>& Volume::metadata() { return impl_->metadata; }
 
-std::size_t Volume::stored_voxels() const { return static_cast<std::size_t>(impl_->grid->activeVoxelCount()); }
+std::size_t Volume::stored_voxels() const {
+  if (const LeafStore* store = impl_->pending()) return static_cast<std::size_t>(store->summary().active_voxels);
+  return static_cast<std::size_t>(impl_->grid->activeVoxelCount());
+}
 
-std::size_t Volume::memory_bytes() const { return static_cast<std::size_t>(impl_->grid->memUsage()); }
+std::size_t Volume::memory_bytes() const {
+  if (const LeafStore* store = impl_->pending()) return static_cast<std::size_t>(store->summary().memory_bytes);
+  return static_cast<std::size_t>(impl_->grid->memUsage());
+}
 
 std::size_t Volume::dense_bytes() const { return impl_->geometry.voxel_count() * size_of(impl_->type); }
 
@@ -267,7 +292,7 @@ std::map<std::int32_t, std::size_t> Volume::label_counts() const {
   // Runs of equal values are common in label maps: accumulate them before touching the map.
   std::int32_t current = 0;
   std::size_t run = 0;
-  const auto& labels = *openvdb::GridBase::constGrid<openvdb::Int32Grid>(impl_->grid);
+  const auto& labels = *openvdb::GridBase::constGrid<openvdb::Int32Grid>(impl_->materialized());
   for (auto it = labels.tree().cbeginValueOn(); it; ++it) {
     const std::int32_t value = *it;
     const std::size_t n = it.isVoxelValue() ? 1 : static_cast<std::size_t>(it.getVoxelCount());
@@ -289,15 +314,18 @@ double Volume::value(int i, int j, int k) const {
   return with_grid(*this, [&](const auto& grid) { return static_cast<double>(grid.getConstAccessor().getValue(ijk)); });
 }
 
-openvdb::GridBase::Ptr VdbAccess::grid(Volume& volume) { return volume.impl_->grid; }
-openvdb::GridBase::ConstPtr VdbAccess::grid(const Volume& volume) { return volume.impl_->grid; }
+openvdb::GridBase::Ptr VdbAccess::grid(Volume& volume) { return volume.impl_->materialized(); }
+openvdb::GridBase::ConstPtr VdbAccess::grid(const Volume& volume) { return volume.impl_->materialized(); }
+const LeafStore* VdbAccess::pending_store(const Volume& volume) { return volume.impl_->pending(); }
 openvdb::FloatGrid::Ptr VdbAccess::image_grid(Volume& volume) {
-  return volume.impl_->type == ValueType::float32 ? openvdb::GridBase::grid<openvdb::FloatGrid>(volume.impl_->grid)
-                                                  : nullptr;
+  return volume.impl_->type == ValueType::float32
+             ? openvdb::GridBase::grid<openvdb::FloatGrid>(volume.impl_->materialized())
+             : nullptr;
 }
 openvdb::Int32Grid::Ptr VdbAccess::label_grid(Volume& volume) {
-  return volume.impl_->kind == VolumeKind::labels ? openvdb::GridBase::grid<openvdb::Int32Grid>(volume.impl_->grid)
-                                                  : nullptr;
+  return volume.impl_->kind == VolumeKind::labels
+             ? openvdb::GridBase::grid<openvdb::Int32Grid>(volume.impl_->materialized())
+             : nullptr;
 }
 
 openvdb::FloatGrid::ConstPtr VdbAccess::float_image(const Volume& volume) {
@@ -337,6 +365,18 @@ Volume VdbAccess::make(openvdb::GridBase::Ptr grid, const GridGeometry& geometry
   impl->type = *type;
   impl->kind = *type == ValueType::int32 ? VolumeKind::labels : VolumeKind::image;
   impl->grid = grid;
+  impl->metadata = std::move(metadata);
+  Volume volume(std::move(impl));
+  volume.set_geometry(geometry);
+  return volume;
+}
+
+Volume VdbAccess::make(std::unique_ptr<LeafStore> store, const GridGeometry& geometry,
+                       std::map<std::string, std::string> metadata) {
+  auto impl = std::make_unique<Volume::Impl>();
+  impl->type = store->type();
+  impl->kind = impl->type == ValueType::int32 ? VolumeKind::labels : VolumeKind::image;
+  impl->store = std::move(store);
   impl->metadata = std::move(metadata);
   Volume volume(std::move(impl));
   volume.set_geometry(geometry);

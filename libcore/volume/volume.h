@@ -2,7 +2,9 @@
 //! \file A sparse voxel volume: what `.vdb` files hold and what the volume tools compute on.
 //!
 //! Backed by an OpenVDB grid behind a pimpl, so this header carries no OpenVDB type; the few .cpp files
-//! that need the grid reach it through vdb_access.h. Labels are int32; an image is float32, or, when
+//! that need the grid reach it through vdb_access.h. A volume made by VolumeBuilder builds its grid
+//! when first asked for it (any access but geometry, metadata, counts and writing a .vdb), from
+//! values kept more compactly until then. Labels are int32; an image is float32, or, when
 //! every value is a whole number that fits, uint8, int16 or uint16 (an 8- or 16-bit scan then costs
 //! its own bytes, not 4 per voxel). Algorithms read any image type as floats (dense_block.h).
 //! Background is 0 and is not stored: only voxels with a value other than 0 cost memory.

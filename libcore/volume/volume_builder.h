@@ -1,12 +1,16 @@
 #pragma once
 //! \file A sparse Volume built slab by slab, as readers deliver slices: the memory of a read is the
-//! sparse grid plus one slab, never a dense copy of the whole extent. An empty (all 0) slab costs
-//! nothing; a reader that knows a slab is empty need not even hand it over.
+//! stored values in their own type plus one slab, never a dense copy of the whole extent. An empty
+//! (all 0) slab costs nothing; a reader that knows a slab is empty need not even hand it over.
 //!
 //! Slabs are whole k-slices (i fastest, then j), `slab_depth` slices deep and starting at multiples of
 //! it (the last may be thinner): each slab then fills whole OpenVDB leaves of its own, so a slab is
 //! stored exactly as Volume::from_dense would store the same values (0 not stored, uniform 8^3 blocks
 //! as tiles).
+//!
+//! The values are kept 8^3 block by block without OpenVDB's per-leaf bookkeeping (leaf_store.h): the
+//! Volume that finish() makes builds its grid when something first asks for it, and the .vdb writer
+//! streams the blocks without building it (a 16-bit CT then costs 1.0x its dense size, not 1.14x).
 
 #include <cstdint>
 #include <map>

@@ -9,6 +9,8 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include "libcore/io/log.h"
+
 namespace fuzz {
 
 const std::string& sandbox() {
@@ -90,26 +92,45 @@ std::vector<InputFile> split_files(std::string_view input, const std::string& de
 }
 
 namespace {
-// The files the last input left in the sandbox (the readers make none of their own).
-std::vector<std::string>& files_in_sandbox() {
-  static auto* const names = new std::vector<std::string>;
-  return *names;
+// A file the last input left in the sandbox, with its bytes (the readers make and change none).
+struct SandboxFile {
+  std::string name, bytes;
+  bool is_in_input = false;
+};
+std::vector<SandboxFile>& files_in_sandbox() {
+  static auto* const files = new std::vector<SandboxFile>;
+  return *files;
 }
 }  // namespace
 
 std::string write_files(std::string_view input, const std::string& default_name) {
-  // The sandbox is reused: a file of the last input that this one also has is rewritten in place,
-  // the others are removed (creating and removing files costs more than most inputs' parsing).
+  // The sandbox is reused: a file of the last input that this one also has is rewritten only when
+  // its bytes changed (a mutation mostly changes one file of a series), the others are removed
+  // (creating and removing files costs more than most inputs' parsing). The list is updated in
+  // place: an input that allocates more than it frees makes libFuzzer run a leak check after it.
   const std::vector<InputFile> files = split_files(input, default_name);
-  std::vector<std::string> written;
+  std::vector<SandboxFile>& sandbox_files = files_in_sandbox();
+  for (SandboxFile& f : sandbox_files) f.is_in_input = false;
   for (const InputFile& file : files) {
-    if (std::find(written.begin(), written.end(), file.name) != written.end()) continue;  // first one wins
-    write_file(file.name, file.bytes);
-    written.push_back(file.name);
+    const auto old = std::find_if(sandbox_files.begin(), sandbox_files.end(),
+                                  [&](const SandboxFile& f) { return f.name == file.name; });
+    if (old != sandbox_files.end() && old->is_in_input) continue;  // named twice: the first one wins
+    if (old == sandbox_files.end()) {
+      write_file(file.name, file.bytes);
+      sandbox_files.push_back({file.name, std::string(file.bytes), true});
+    } else {
+      if (old->bytes != file.bytes) {
+        write_file(file.name, file.bytes);
+        old->bytes.assign(file.bytes);
+      }
+      old->is_in_input = true;
+    }
   }
-  for (const std::string& name : files_in_sandbox())
-    if (std::find(written.begin(), written.end(), name) == written.end()) unlink((sandbox() + "/" + name).c_str());
-  files_in_sandbox() = std::move(written);
+  for (const SandboxFile& f : sandbox_files)
+    if (!f.is_in_input) unlink((sandbox() + "/" + f.name).c_str());
+  sandbox_files.erase(
+      std::remove_if(sandbox_files.begin(), sandbox_files.end(), [](const SandboxFile& f) { return !f.is_in_input; }),
+      sandbox_files.end());
   return sandbox() + "/" + files.front().name;
 }
 
@@ -117,6 +138,16 @@ bool is_verbose() {
   static const bool verbose = std::getenv("MEDMESH_FUZZ_VERBOSE") != nullptr;
   return verbose;
 }
+
+namespace {
+// The readers' warnings (a missing slice, an assumed spacing...) are written to stderr, a system
+// call or more per input, and fill the fuzz log: quiet unless MEDMESH_FUZZ_VERBOSE is set. The
+// warning's message is still made, so the code that makes it still runs.
+const bool are_warnings_quiet = [] {
+  if (!is_verbose()) core::log::set_level(core::log::Level::quiet);
+  return true;
+}();
+}  // namespace
 
 void clear_sandbox() {
   DIR* folder = opendir(sandbox().c_str());

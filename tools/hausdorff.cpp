@@ -31,12 +31,15 @@ core::SurfaceMesh read(const std::string& path) {
   return mesh;
 }
 
-nlohmann::json to_json(const core::DistanceStats& s) { return {{"max", s.max}, {"mean", s.mean}, {"rms", s.rms}}; }
+nlohmann::json to_json(const core::DistanceStats& s) {
+  return {{"max", s.max}, {"mean", s.mean}, {"rms", s.rms}, {"max_at", {s.max_at.x, s.max_at.y, s.max_at.z}}};
+}
 
 std::string text_line(const std::string& label, const core::DistanceStats& s) {
   using core::cli::format_number;
   return label + "max " + format_number(s.max) + "  mean " + format_number(s.mean) + "  rms " + format_number(s.rms) +
-         " mm\n";
+         " mm  (max at " + format_number(s.max_at.x) + " " + format_number(s.max_at.y) + " " +
+         format_number(s.max_at.z) + ")\n";
 }
 
 void run(const core::cli::Args& args, core::cli::Report& report) {

@@ -48,10 +48,11 @@ void run_jobs(const std::vector<std::function<void()>>& jobs, int threads) {
 // Sums of one chunk of samples; merged in chunk order so that the result is independent of threads.
 struct Sums {
   double max = 0, vertex_max = 0;
+  Vec3 max_at;  // the first sample (in chunk order) at the max
   double weight = 0, weighted = 0, weighted_squares = 0;
 
   void merge(const Sums& other) {
-    max = std::max(max, other.max);
+    if (other.max > max) max = other.max, max_at = other.max_at;
     vertex_max = std::max(vertex_max, other.vertex_max);
     weight += other.weight;
     weighted += other.weighted;
@@ -69,7 +70,7 @@ struct Direction {
 
   DistanceStats stats() const {
     const Sums total = sum();
-    return {total.max, total.weighted / total.weight, std::sqrt(total.weighted_squares / total.weight)};
+    return {total.max, total.weighted / total.weight, std::sqrt(total.weighted_squares / total.weight), total.max_at};
   }
   Sums sum() const {
     Sums total;
@@ -147,7 +148,7 @@ HausdorffResult hausdorff(const SurfaceMesh& a, const SurfaceMesh& b, const Haus
       std::optional<Vec3> hint;
       for (const SurfaceSample& s : samples) {
         const double d = distance(direction.to, s.point, hint);
-        sums.max = std::max(sums.max, d);
+        if (d > sums.max) sums.max = d, sums.max_at = s.point;
         if (s.kind == SampleKind::vertex) {
           sums.vertex_max = std::max(sums.vertex_max, d);
           if (direction.per_vertex) (*direction.per_vertex)[static_cast<std::size_t>(s.element)] = d;
@@ -184,7 +185,8 @@ HausdorffResult hausdorff(const SurfaceMesh& a, const SurfaceMesh& b, const Haus
   result.vertex_max_a_to_b = directions[0].sum().vertex_max;
   result.vertex_max_b_to_a = directions[1].sum().vertex_max;
   result.symmetric = {std::max(result.a_to_b.max, result.b_to_a.max), std::max(result.a_to_b.mean, result.b_to_a.mean),
-                      std::max(result.a_to_b.rms, result.b_to_a.rms)};
+                      std::max(result.a_to_b.rms, result.b_to_a.rms),
+                      result.a_to_b.max >= result.b_to_a.max ? result.a_to_b.max_at : result.b_to_a.max_at};
   progress(1.0);
   return result;
 }

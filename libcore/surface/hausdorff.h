@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "libcore/cli/progress.h"
+#include "libcore/geometry/vec3.h"
 #include "libcore/surface/surface_mesh.h"
 
 namespace core {
@@ -30,6 +31,7 @@ struct DistanceStats {
   double max = 0;   //!< mm
   double mean = 0;  //!< area-weighted, mm
   double rms = 0;   //!< area-weighted, mm
+  Vec3 max_at;      //!< the sample at the max (the first one in sampling order), mm: where the surfaces part most
 };
 
 struct HausdorffOptions {

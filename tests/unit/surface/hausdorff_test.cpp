@@ -230,6 +230,26 @@ TEST(Hausdorff, LiftedPatchOverAPlane) {
   EXPECT_NEAR(result.b_to_a.mean, mean, 3e-4 * mean);
   EXPECT_NEAR(result.b_to_a.rms, rms, 3e-4 * rms);
   EXPECT_GT(result.b_to_a.mean, 2 * result.a_to_b.mean);
+  // The plane's farthest points are its 4 corners; max_at is one of them (the first sampled).
+  const Vec3 at = result.b_to_a.max_at;
+  EXPECT_NEAR(std::abs(at.x - 0.5), L + 0.5, 1e-12);
+  EXPECT_NEAR(std::abs(at.y - 0.5), L + 0.5, 1e-12);
+  EXPECT_EQ(at.z, 0.0);
+  EXPECT_EQ(result.symmetric.max_at, at);
+}
+
+TEST(Hausdorff, MaxAtIsWhereTheSurfacesPartMost) {
+  const core::SurfaceMesh plane = test::square(0, 0, 4, 4);
+  core::SurfaceMesh dented = plane;
+  // One grid point raised 0.3: its own sample is the farthest from the plane, and no other.
+  std::size_t raised = 0;
+  for (std::size_t v = 0; v < dented.points.size(); ++v)
+    if (dented.points[v].x == 2 && dented.points[v].y == 3) raised = v;
+  dented.points[raised].z = 0.3;
+  const core::HausdorffResult result = core::hausdorff(dented, plane);
+  EXPECT_NEAR(result.a_to_b.max, 0.3, 1e-12);
+  EXPECT_EQ(result.a_to_b.max_at, dented.points[raised]);
+  EXPECT_EQ(result.symmetric.max_at, dented.points[raised]);
 }
 
 // --- Against the brute-force reference ------------------------------------------------------------

@@ -81,6 +81,22 @@ std::vector<std::uint8_t> voxel_strengths(const detail::LabelBlock& b, double mi
           bits |= (int{b.subdomain[n - step[a]] != v} + int{b.subdomain[n + step[a]] != v}) << (2 * a);
         foreign[n] = static_cast<std::uint8_t>(bits);
       }
+  // No interior voxel of subdomain `value` in the 3x3x3 cube around voxel n.
+  const auto is_thin = [&](std::size_t n, std::uint8_t value) {
+    for (int dk = -1; dk <= 1; ++dk)
+      for (int dj = -1; dj <= 1; ++dj)
+        for (int di = -1; di <= 1; ++di) {
+          const std::size_t m = n + static_cast<std::size_t>(di) + static_cast<std::size_t>(dj) * step[1] +
+                                static_cast<std::size_t>(dk) * step[2];
+          if (foreign[m] == 0 && b.subdomain[m] == value) return false;
+        }
+    return true;
+  };
+  // Voxel n's convex edges: an edge between two foreign neighbours on different axes.
+  const auto convex_edges = [&](std::size_t n) {
+    const int fx = foreign[n] & 3, fy = (foreign[n] >> 2) & 3, fz = foreign[n] >> 4;
+    return static_cast<std::uint8_t>(fx * fy + fy * fz + fz * fx);
+  };
   std::vector<std::size_t> voxels(256, 0), thin(256, 0);
   for (std::size_t k = 1; k + 1 < nz; ++k)
     for (std::size_t j = 1; j + 1 < ny; ++j)
@@ -90,20 +106,10 @@ std::vector<std::uint8_t> voxel_strengths(const detail::LabelBlock& b, double mi
         if (v == 0) continue;
         ++voxels[v];
         if (foreign[n] == 0) continue;
-        // Thin: no interior voxel of the same subdomain in the 3x3x3 cube around (a part at most
-        // two voxels thick).
-        bool is_thin = true;
-        for (int dk = -1; dk <= 1 && is_thin; ++dk)
-          for (int dj = -1; dj <= 1 && is_thin; ++dj)
-            for (int di = -1; di <= 1 && is_thin; ++di) {
-              const std::size_t m = n + static_cast<std::size_t>(di) + static_cast<std::size_t>(dj) * step[1] +
-                                    static_cast<std::size_t>(dk) * step[2];
-              is_thin = foreign[m] != 0 || b.subdomain[m] != v;
-            }
-        if (!is_thin) continue;
+        // Thin: a part at most two voxels thick.
+        if (!is_thin(n, v)) continue;
         ++thin[v];
-        const int fx = foreign[n] & 3, fy = (foreign[n] >> 2) & 3, fz = foreign[n] >> 4;
-        code[n] = static_cast<std::uint8_t>(fx * fy + fy * fz + fz * fx);
+        code[n] = convex_edges(n);
       }
   // Only labels made of thin parts: in thicker ones the staircase's concave voxel edges gain about
   // what its convex ones lose (the frog's organs are within 1% of their voxels as they are), and a
@@ -126,17 +132,7 @@ std::vector<std::uint8_t> voxel_strengths(const detail::LabelBlock& b, double mi
             for (const std::size_t m : {n - step[a], n + step[a]})
               is_beside = is_beside || (code[m] != 0 && b.subdomain[m] != 0);
           if (!is_beside) continue;
-          bool is_thin = true;
-          for (int dk = -1; dk <= 1 && is_thin; ++dk)
-            for (int dj = -1; dj <= 1 && is_thin; ++dj)
-              for (int di = -1; di <= 1 && is_thin; ++di) {
-                const std::size_t m = n + static_cast<std::size_t>(di) + static_cast<std::size_t>(dj) * step[1] +
-                                      static_cast<std::size_t>(dk) * step[2];
-                is_thin = foreign[m] != 0 || b.subdomain[m] != 0;
-              }
-          if (!is_thin) continue;
-          const int fx = foreign[n] & 3, fy = (foreign[n] >> 2) & 3, fz = foreign[n] >> 4;
-          code[n] = static_cast<std::uint8_t>(fx * fy + fy * fz + fz * fx);
+          if (is_thin(n, 0)) code[n] = convex_edges(n);
         }
   }
   return code;

@@ -11,6 +11,7 @@
 #include "libcore/tetmesh/label_stages/block_index.h"
 #include "libcore/tetmesh/label_stages/components.h"
 #include "libcore/volume/distance_transform.h"
+#include "tests/unit/tetmesh/label_blocks.h"
 
 namespace {
 
@@ -18,15 +19,6 @@ using core::detail::LabelBlock;
 using core::label_stages::Cavities;
 using core::label_stages::find_cavities;
 using core::label_stages::offset_of;
-
-LabelBlock block(std::array<int, 3> size) {
-  LabelBlock b;
-  b.size = size;
-  b.spacing = {1, 1, 1};
-  b.subdomain.assign(
-      static_cast<std::size_t>(size[0]) * static_cast<std::size_t>(size[1]) * static_cast<std::size_t>(size[2]), 0);
-  return b;
-}
 
 // Sets the voxels of [lo, hi] (inclusive) to `value`.
 void fill(LabelBlock& b, std::array<int, 3> lo, std::array<int, 3> hi, std::uint8_t value) {
@@ -55,7 +47,7 @@ Cavities reference(const LabelBlock& b) {
 }
 
 TEST(Cavities, NoneInASolidBox) {
-  LabelBlock b = block({8, 7, 6});
+  LabelBlock b = empty_label_block({8, 7, 6});
   fill(b, {2, 2, 2}, {5, 4, 3}, 1);
   const Cavities c = find_cavities(b, 1);
   EXPECT_TRUE(c.deepest.empty());
@@ -64,7 +56,7 @@ TEST(Cavities, NoneInASolidBox) {
 TEST(Cavities, HollowCubeHasItsCentre) {
   // A 7^3 shell of label 1 around a 5^3 hole: one cavity, deepest at its centre (3 from the shell
   // along each axis: squared distance 9).
-  LabelBlock b = block({11, 11, 11});
+  LabelBlock b = empty_label_block({11, 11, 11});
   fill(b, {2, 2, 2}, {8, 8, 8}, 1);
   fill(b, {3, 3, 3}, {7, 7, 7}, 0);
   const Cavities c = find_cavities(b, 2);
@@ -75,7 +67,7 @@ TEST(Cavities, HollowCubeHasItsCentre) {
 
 TEST(Cavities, TwoHolesInBlockOrderAndAnOpenOneIsOutside) {
   // Label 1: a slab with two sealed holes and one hole open to the outside through a channel.
-  LabelBlock b = block({16, 9, 9});
+  LabelBlock b = empty_label_block({16, 9, 9});
   fill(b, {2, 2, 2}, {13, 6, 6}, 2);
   fill(b, {9, 4, 4}, {10, 4, 4}, 0);   // second in block order: its first voxel has the larger i
   fill(b, {4, 3, 4}, {4, 5, 4}, 0);    // first: a 1x3x1 hole, first voxel (4, 3, 4)
@@ -94,7 +86,7 @@ TEST(Cavities, SameAsFloodFillAndWholeBlockTransformOnRandomBlocks) {
   for (int trial = 0; trial < 60; ++trial) {
     const std::array<int, 3> size{static_cast<int>(6 + generator() % 14), static_cast<int>(6 + generator() % 12),
                                   static_cast<int>(6 + generator() % 10)};
-    LabelBlock b = block(size);
+    LabelBlock b = empty_label_block(size);
     // Random labels inside the margin of 2, dense enough to enclose background pockets.
     const auto density = 45 + generator() % 40;  // percent
     for (int k = 2; k < size[2] - 2; ++k)

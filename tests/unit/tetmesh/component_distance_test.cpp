@@ -10,6 +10,7 @@
 
 #include "libcore/tetmesh/label_stages/block_index.h"
 #include "libcore/tetmesh/label_stages/components.h"
+#include "tests/unit/tetmesh/label_blocks.h"
 
 namespace {
 
@@ -17,15 +18,6 @@ using core::Vec3;
 using core::detail::CgalMesh;
 using core::detail::LabelBlock;
 using core::label_stages::offset_of;
-
-LabelBlock block(std::array<int, 3> size) {
-  LabelBlock b;
-  b.size = size;
-  b.spacing = {1, 1, 1};
-  b.subdomain.assign(
-      static_cast<std::size_t>(size[0]) * static_cast<std::size_t>(size[1]) * static_cast<std::size_t>(size[2]), 0);
-  return b;
-}
 
 // The 12 triangles of the box [lo, hi], subdomain `inner` inside, outside 0.
 void add_box(CgalMesh& m, Vec3 lo, Vec3 hi, int inner) {
@@ -42,7 +34,7 @@ void add_box(CgalMesh& m, Vec3 lo, Vec3 hi, int inner) {
 
 TEST(ComponentDistance, ExactDistancesOfMarchingCubesVertices) {
   // Label 1: voxels (2,2,2)-(3,2,2), a 2-voxel bar, and voxel (6,2,2) alone; label 2: voxel (2,5,2).
-  LabelBlock b = block({9, 8, 5});
+  LabelBlock b = empty_label_block({9, 8, 5});
   b.subdomain[offset_of(b.size, 2, 2, 2)] = 1;
   b.subdomain[offset_of(b.size, 3, 2, 2)] = 1;
   b.subdomain[offset_of(b.size, 6, 2, 2)] = 1;
@@ -71,7 +63,7 @@ TEST(ComponentDistance, ExactDistancesOfMarchingCubesVertices) {
 }
 
 TEST(ComponentDistance, DroppedComponentsAreNotMeasuredAndThreadsDoNotMatter) {
-  LabelBlock b = block({40, 40, 40});
+  LabelBlock b = empty_label_block({40, 40, 40});
   for (int k = 2; k < 38; ++k)
     for (int j = 2; j < 38; ++j)
       for (int i = 2; i < 20; ++i) b.subdomain[offset_of(b.size, i, j, k)] = 1;

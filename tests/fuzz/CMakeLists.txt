@@ -21,10 +21,12 @@ configure_file(${PROJECT_SOURCE_DIR}/libcore/version.h.in ${CMAKE_CURRENT_BINARY
                @ONLY)
 
 # The parsers (formats/) and the libcore files they need: errors, logging, atomic outputs, the
-# sparse volume the .vdb reader builds (and the loader pages it gives back).
+# sparse volume the readers build (its block store) and the .vdb reader reads (and the loader pages it gives
+# back); the .vdb writer's node streaming, which shares vdb.cpp's object file.
 # The readers are listed, not globbed: formats/ also holds writers and pages that need more of libcore.
 set(MEDMESH_FUZZ_FORMATS)
-foreach(name ply tetgen vtk_legacy vtu metaimage nifti nrrd dicom dicom_check dicom_list vdb vdb_check voxel_data header_text fem_tables)
+foreach(name ply tetgen vtk_legacy vtu metaimage nifti nrrd dicom dicom_check dicom_list vdb vdb_check vdb_store voxel_data header_text
+             fem_tables)
   list(APPEND MEDMESH_FUZZ_FORMATS ${PROJECT_SOURCE_DIR}/formats/${name}.cpp)
 endforeach()
 add_library(medmesh_fuzz_parsers STATIC
@@ -36,6 +38,7 @@ add_library(medmesh_fuzz_parsers STATIC
   ${PROJECT_SOURCE_DIR}/libcore/volume/volume.cpp
   ${PROJECT_SOURCE_DIR}/libcore/volume/volume_blocks.cpp
   ${PROJECT_SOURCE_DIR}/libcore/volume/dense_block.cpp
+  ${PROJECT_SOURCE_DIR}/libcore/volume/leaf_store.cpp
   ${PROJECT_SOURCE_DIR}/libcore/volume/volume_builder.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_support.cpp)
 target_include_directories(medmesh_fuzz_parsers PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -74,6 +74,7 @@ class Improver {
     moved_at_.assign(points_.size(), 0);
     star_changed_at_.assign(points_.size(), 0);
     settled_at_.assign(points_.size(), 0);
+    if (options_.max_vertex_drift > 0) origin_ = points_;
   }
 
   SliverRemovalStats run() {
@@ -846,6 +847,7 @@ class Improver {
     moved_at_.push_back(0);
     star_changed_at_.push_back(0);
     settled_at_.push_back(0);
+    if (!origin_.empty()) origin_.push_back(position);
     Change c;
     c.removed = around;
     for (const int u : around)
@@ -886,6 +888,7 @@ class Improver {
     moved_at_.pop_back();
     star_changed_at_.pop_back();
     settled_at_.pop_back();
+    if (!origin_.empty()) origin_.pop_back();
     return false;
   }
 
@@ -1109,18 +1112,48 @@ class Improver {
       if (dot(unit(cross(p[1] - p[0], p[2] - p[0])), face_normal_[static_cast<std::size_t>(f)]) < std::sqrt(0.5))
         return false;
     }
-    if (options_.max_vertex_drift > 0) {
-      // The vertex's old place is on the surface: its new triangles must still pass near it, or a
-      // vertex sliding off the tip of a thin part or the rim of a crevice takes the part with it
-      // (the brain's and the kidney's surfaces lost up to 1.3 mm so, each move within its bounds).
-      const Vec3 old = point(v);
-      double nearest = kInfinity;
-      for (const int f : vertex_faces_[static_cast<std::size_t>(v)]) {
-        const std::array<Vec3, 3> p = face_corners(f, v, x);
-        nearest = std::min(nearest, squared_norm(closest_point_on_triangle(old, p[0], p[1], p[2]) - old));
+    return options_.max_vertex_drift > 0 ? keeps_samples_covered(v, x) : true;
+  }
+
+  // Every surface vertex is a sample of the surface where the mesher put it (origin_): the mesh's
+  // surface must keep passing within max_vertex_drift of it, or a vertex sliding off the tip of a
+  // thin part or the rim of a crevice takes the part with it. Bounded from where each vertex was at
+  // the start, not where it is (moves within a bound of the current place add up: the duodenum's
+  // crevice tip closed so, 0.83 -> 1.11 mm from its labels). A move of v changes the triangles at
+  // v: v's own sample must stay covered by them (or, if a boundary flip already left it farther,
+  // get no farther); a neighbour w's sample that these triangles covered must stay covered by them
+  // (w's other triangles keep covering what they covered: they do not hold v). Reads only v's
+  // triangles' corners, none of which moves while v does, so the shape smoothing's threads agree.
+  bool keeps_samples_covered(int v, const Vec3& x) const {
+    const double limit = options_.max_vertex_drift * options_.max_vertex_drift;
+    const auto& fan = vertex_faces_[static_cast<std::size_t>(v)];
+    // The squared distances of sample s to v's triangles that hold w, before and after the move.
+    auto distances = [&](int w, const Vec3& s) {
+      double before = kInfinity, after = kInfinity;
+      for (const int f : fan) {
+        if (!has3(faces_[static_cast<std::size_t>(f)], w)) continue;
+        const std::array<Vec3, 3> now = face_corners(f, -1, {}), moved = face_corners(f, v, x);
+        before = std::min(before, squared_norm(closest_point_on_triangle(s, now[0], now[1], now[2]) - s));
+        after = std::min(after, squared_norm(closest_point_on_triangle(s, moved[0], moved[1], moved[2]) - s));
       }
-      if (nearest > options_.max_vertex_drift * options_.max_vertex_drift) return false;
-    }
+      return std::pair<double, double>{before, after};
+    };
+    const auto [own_before, own_after] = distances(v, origin_[static_cast<std::size_t>(v)]);
+    if (own_after > limit && own_after > own_before) return false;
+    std::array<int, 16> seen{};
+    std::size_t n_seen = 0;
+    for (const int f : fan)
+      for (const int w : faces_[static_cast<std::size_t>(f)]) {
+        const Vec3& sample = origin_[static_cast<std::size_t>(w)];
+        // A vertex where it started is a corner of its triangles: its sample stays covered.
+        if (w == v || sample == point(w)) continue;
+        if (std::find(seen.begin(), seen.begin() + static_cast<std::ptrdiff_t>(n_seen), w) !=
+            seen.begin() + static_cast<std::ptrdiff_t>(n_seen))
+          continue;
+        if (n_seen < seen.size()) seen[n_seen++] = w;
+        const auto [before, after] = distances(w, sample);
+        if (before <= limit && after > limit) return false;
+      }
     return true;
   }
 
@@ -1273,6 +1306,7 @@ class Improver {
   std::vector<Vec3> face_normal_;  // their unit normals before any move
   std::vector<std::vector<int>> vertex_faces_;
   std::vector<double> facet_floor_;  // smallest angle a vertex's triangles may get, degrees
+  std::vector<Vec3> origin_;         // where each vertex was at the start (max_vertex_drift); not new ones
   std::vector<double> shape_alpha_;  // radius ratio of each tet during a pass of the shape smoothing
   // What the shape smoothing needs to skip a vertex that found no move and whose surroundings are
   // as they were (is_settled): a clock that ticks per class and per change of the tets, and per

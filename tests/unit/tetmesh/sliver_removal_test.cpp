@@ -12,9 +12,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <set>
 
+#include "libcore/surface/closest_point.h"
 #include "libcore/surface/shell_nesting.h"
 #include "libcore/tetmesh/meshable_surface.h"
 #include "libcore/tetmesh/surface_plc.h"
@@ -607,6 +609,50 @@ TEST(SliverRemoval, InsertedVerticesAreInteriorAndKeepTheMeshValid) {
   EXPECT_NEAR(total_volume(m.points, m.tets), volume_before, 1e-9 * volume_before);
   EXPECT_GE(stats.min_after, stats.min_before);
   EXPECT_NEAR(stats.min_after, smallest_angle(m.points, m.tets), 1e-6);
+}
+
+// Each surface vertex is a sample of the surface: however many moves the shape smoothing and the
+// sliver removal make, the boundary keeps passing within max_vertex_drift of where every boundary
+// vertex started (bounded from the start, not per move: moves within the bound of where a vertex is
+// add up). Measured by brute force over all boundary triangles; the sphere's coarse facets lie up to
+// 0.05 below it, so sliding vertices can leave their samples farther than the bound.
+double farthest_sample(const std::vector<Vec3>& samples, const std::vector<Vec3>& points,
+                       const std::set<std::array<int, 3>>& faces) {
+  double farthest = 0;
+  for (const Vec3& s : samples) {
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const auto& f : faces)
+      nearest = std::min(nearest, norm(core::closest_point_on_triangle(s, points[static_cast<std::size_t>(f[0])],
+                                                                       points[static_cast<std::size_t>(f[1])],
+                                                                       points[static_cast<std::size_t>(f[2])]) -
+                                       s));
+    farthest = std::max(farthest, nearest);
+  }
+  return farthest;
+}
+
+TEST(SliverRemoval, SurfaceVerticesStayWithinTheDriftOfWhereTheyStarted) {
+  for (const double drift : {0.004, 0.01}) {
+    SphereMesh m = tetgen_sphere(2, "pq1.4Ya0.5O0");
+    std::vector<Vec3> samples;
+    std::set<int> on_boundary;
+    for (const auto& f : boundary_faces(m.tets)) on_boundary.insert(f.begin(), f.end());
+    for (const int v : on_boundary) samples.push_back(m.points[static_cast<std::size_t>(v)]);
+    std::vector<int> subdomain(m.tets.size(), 1);
+    core::SliverRemovalOptions options;
+    options.target = 30;
+    options.max_target = 150;
+    options.shape_passes = 6;
+    options.subdomain_at = inside_sphere;
+    options.projection_tolerance = 1e-7;
+    options.crease_angle = 180;
+    options.max_vertex_drift = drift;
+    const core::SliverRemovalStats stats = core::remove_slivers(m.points, m.tets, subdomain, options);
+    EXPECT_GT(stats.shape_moves, 0u);
+    const double farthest = farthest_sample(samples, m.points, boundary_faces(m.tets));
+    EXPECT_LE(farthest, drift + 1e-9) << "drift bound " << drift;
+    EXPECT_GT(farthest, 0.5 * drift) << "the surface vertices should use their bound";
+  }
 }
 
 TEST(SliverRemoval, WithoutBoundaryFlipsTheBoundaryStays) {

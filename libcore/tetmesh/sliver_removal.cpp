@@ -87,6 +87,38 @@ class Improver {
     }
     stats.shape_seconds = seconds_since(shape_start);
     const auto removal_start = std::chrono::steady_clock::now();
+    remove_below_target(stats);
+    rescue_stuck_tets(stats);
+    // Then the shape smoothing again (moves that raise the radius ratio and keep every tet in
+    // range, so the smallest angle stays): the hill climbing and the edge removals for the worst
+    // tets lower the tets around them (the frog's blood: mean alpha 0.774 after the shape passes,
+    // 0.770 after the removal, 0.775 after two more passes), and the moved vertices unlock tets the
+    // removal left below the target, which it then tries again (the nerve's second seed: one tet at
+    // 29.95 degrees, then none).
+    if (options_.shape_passes > 0)
+      for (int pass = 0; pass < options_.polish_passes; ++pass) {
+        ++stats.shape_passes;
+        if (smooth_shapes(stats) == 0) break;
+      }
+    if (count_below() > 0) {
+      remove_below_target(stats);
+      rescue_stuck_tets(stats);
+    }
+    compact();
+    measure(stats.min_after, stats.max_after, stats.below_after);
+    stats.removal_seconds = seconds_since(removal_start);
+    return stats;
+  }
+
+  std::size_t count_below() const {
+    std::size_t n = 0;
+    for (std::size_t t = 0; t < tets_.size(); ++t) n += alive_[t] && quality_[t] < options_.target;
+    return n;
+  }
+
+  // Passes over the tets below the target, worst first: the best topological change, else moves
+  // of their corners, else a new vertex; until a pass changes nothing.
+  void remove_below_target(SliverRemovalStats& stats) {
     for (int pass = 0; pass < options_.max_passes; ++pass) {
       std::vector<int> bad;
       for (std::size_t t = 0; t < tets_.size(); ++t)
@@ -116,11 +148,6 @@ class Improver {
       }
       if (!is_changed) break;
     }
-    rescue_stuck_tets(stats);
-    compact();
-    measure(stats.min_after, stats.max_after, stats.below_after);
-    stats.removal_seconds = seconds_since(removal_start);
-    return stats;
   }
 
   // Tets the passes left below the target: the vertices around their corners move first (hill
@@ -1019,6 +1046,7 @@ class Improver {
   // Returns the moves.
   std::size_t smooth_shapes(SliverRemovalStats& stats) {
     std::size_t moves = 0;
+    is_shaping_ = true;
     // Each tet's radius ratio, kept up to date by the moves: a tet is in four stars.
     shape_alpha_.assign(tets_.size(), 0);
     parallel_for(tets_.size(), options_.threads, [&](std::size_t begin, std::size_t end) {
@@ -1063,6 +1091,7 @@ class Improver {
                  : a < b;
     });
     moves += flip_poor_tets(poor, flip_below, stats);
+    is_shaping_ = false;
     stats.shape_moves += moves;
     return moves;
   }
@@ -1112,7 +1141,20 @@ class Improver {
       if (dot(unit(cross(p[1] - p[0], p[2] - p[0])), face_normal_[static_cast<std::size_t>(f)]) < std::sqrt(0.5))
         return false;
     }
-    return options_.max_vertex_drift > 0 ? keeps_samples_covered(v, x) : true;
+    if (!(options_.max_vertex_drift > 0)) return true;
+    return is_shaping_ ? keeps_samples_covered(v, x) : stays_near_its_place(v, x);
+  }
+
+  // The sliver removal's moves, few and each for a tet below the target: the vertex's new triangles
+  // pass within max_vertex_drift of where it is.
+  bool stays_near_its_place(int v, const Vec3& x) const {
+    const Vec3 old = point(v);
+    double nearest = kInfinity;
+    for (const int f : vertex_faces_[static_cast<std::size_t>(v)]) {
+      const std::array<Vec3, 3> p = face_corners(f, v, x);
+      nearest = std::min(nearest, squared_norm(closest_point_on_triangle(old, p[0], p[1], p[2]) - old));
+    }
+    return nearest <= options_.max_vertex_drift * options_.max_vertex_drift;
   }
 
   // Every surface vertex is a sample of the surface where the mesher put it (origin_): the mesh's
@@ -1307,6 +1349,7 @@ class Improver {
   std::vector<std::vector<int>> vertex_faces_;
   std::vector<double> facet_floor_;  // smallest angle a vertex's triangles may get, degrees
   std::vector<Vec3> origin_;         // where each vertex was at the start (max_vertex_drift); not new ones
+  bool is_shaping_ = false;          // in the shape smoothing: drift bounded from origin_
   std::vector<double> shape_alpha_;  // radius ratio of each tet during a pass of the shape smoothing
   // What the shape smoothing needs to skip a vertex that found no move and whose surroundings are
   // as they were (is_settled): a clock that ticks per class and per change of the tets, and per

@@ -48,6 +48,9 @@ struct SliverRemovalOptions {
   //! ratio of its tets (and keeps them in range), then interior flips of the tets whose quality is
   //! below 45 degrees. For the mean quality; the sliver removal then works on the worst tets.
   int shape_passes = 0;
+  //! Passes of the same shape smoothing after the sliver removal, when shape_passes > 0 (it stops
+  //! early when a pass moves nothing); tets left below the target are then worked on again.
+  int polish_passes = 2;
   int max_passes = 10;  //!< passes over the tets below target; stops early when a pass changes nothing
   //! Subdomain at a point (0 = outside); empty = surface vertices stay where they are.
   std::function<int(const Vec3&)> subdomain_at;
@@ -64,7 +67,9 @@ struct SliverRemovalOptions {
   double max_surface_distance = 0;
   //! A surface vertex's move is refused when its new triangles pass farther than this (mm) from
   //! where it was (0 = no bound): each surface vertex is a sample of the surface, which a move must
-  //! not leave behind.
+  //! not leave behind. The shape smoothing, whose many small moves add up, bounds it from where
+  //! every surface vertex was at the start (its own and its neighbours' samples stay within it);
+  //! the sliver removal, whose few moves are for tets below the target, from where the vertex is.
   double max_vertex_drift = 0;
   //! Threads of the shape smoothing (its vertices move class by class, those of a class at once); the
   //! result is the same for any count. `subdomain_at` must then be safe to call from several threads.

@@ -15,6 +15,7 @@
 #include <limits>
 #include <map>
 #include <set>
+#include <tuple>
 
 #include "libcore/surface/closest_point.h"
 #include "libcore/surface/shell_nesting.h"
@@ -611,11 +612,11 @@ TEST(SliverRemoval, InsertedVerticesAreInteriorAndKeepTheMeshValid) {
   EXPECT_NEAR(stats.min_after, smallest_angle(m.points, m.tets), 1e-6);
 }
 
-// Each surface vertex is a sample of the surface: however many moves the shape smoothing and the
-// sliver removal make, the boundary keeps passing within max_vertex_drift of where every boundary
-// vertex started (bounded from the start, not per move: moves within the bound of where a vertex is
-// add up). Measured by brute force over all boundary triangles; the sphere's coarse facets lie up to
-// 0.05 below it, so sliding vertices can leave their samples farther than the bound.
+// Each surface vertex is a sample of the surface: however many moves the shape smoothing makes, the
+// boundary keeps passing within max_vertex_drift of where every boundary vertex started (bounded from the start, not
+// per move: moves within the bound of where a vertex is add up). Measured by brute force over all boundary triangles;
+// the sphere's coarse facets lie up to 0.05 below it, so sliding vertices can leave their samples farther than the
+// bound.
 double farthest_sample(const std::vector<Vec3>& samples, const std::vector<Vec3>& points,
                        const std::set<std::array<int, 3>>& faces) {
   double farthest = 0;
@@ -640,8 +641,7 @@ TEST(SliverRemoval, SurfaceVerticesStayWithinTheDriftOfWhereTheyStarted) {
     for (const int v : on_boundary) samples.push_back(m.points[static_cast<std::size_t>(v)]);
     std::vector<int> subdomain(m.tets.size(), 1);
     core::SliverRemovalOptions options;
-    options.target = 30;
-    options.max_target = 150;
+    options.target = 1;  // the shape smoothing alone (the sliver removal bounds each move from where it is)
     options.shape_passes = 6;
     options.subdomain_at = inside_sphere;
     options.projection_tolerance = 1e-7;
@@ -653,6 +653,41 @@ TEST(SliverRemoval, SurfaceVerticesStayWithinTheDriftOfWhereTheyStarted) {
     EXPECT_LE(farthest, drift + 1e-9) << "drift bound " << drift;
     EXPECT_GT(farthest, 0.5 * drift) << "the surface vertices should use their bound";
   }
+}
+
+// The shape smoothing after the sliver removal (polish_passes) raises the mean radius ratio the
+// removal's moves and flips lowered, and keeps the smallest angle it reached.
+TEST(SliverRemoval, PolishingAfterTheRemovalRaisesTheMeanRadiusRatio) {
+  auto run = [](int polish_passes) {
+    SphereMesh m = tetgen_sphere(3, "pYa0.5O0");
+    std::vector<int> subdomain(m.tets.size(), 1);
+    core::SliverRemovalOptions options;
+    options.target = 25;
+    options.max_target = 155;
+    options.shape_passes = 3;
+    options.polish_passes = polish_passes;
+    options.subdomain_at = inside_sphere;
+    options.projection_tolerance = 1e-6;
+    const core::SliverRemovalStats stats = core::remove_slivers(m.points, m.tets, subdomain, options);
+    double sum = 0;
+    for (const auto& t : m.tets) {
+      EXPECT_GT(volume(m.points, t), 0);
+      sum += core::tet_metrics(m.points[static_cast<std::size_t>(t[0])], m.points[static_cast<std::size_t>(t[1])],
+                               m.points[static_cast<std::size_t>(t[2])], m.points[static_cast<std::size_t>(t[3])])
+                 .alpha;
+    }
+    return std::make_tuple(sum / static_cast<double>(m.tets.size()), stats, angle_range(m.points, m.tets));
+  };
+  const auto [alpha_without, stats_without, range_without] = run(0);
+  const auto [alpha_with, stats_with, range_with] = run(2);
+  EXPECT_EQ(stats_without.shape_passes, 3);
+  EXPECT_GT(stats_with.shape_passes, 3);
+  EXPECT_GT(alpha_with, alpha_without + 0.002) << alpha_with << " " << alpha_without;
+  EXPECT_NEAR(stats_with.min_after, range_with.first, 1e-6);
+  // Every tet the removal brought into range stays there: no more below, the worst no worse.
+  EXPECT_LE(stats_with.below_after, stats_without.below_after);
+  EXPECT_GE(std::min(range_with.first, 180 - range_with.second),
+            std::min(range_without.first, 180 - range_without.second) - 1e-9);
 }
 
 TEST(SliverRemoval, WithoutBoundaryFlipsTheBoundaryStays) {

@@ -490,7 +490,7 @@ std::optional<Header> read_header(const std::string& path) {
   if (stat(path.c_str(), &status) != 0) return std::nullopt;
   std::ifstream in(path, std::ios::binary);
   if (!in || !has_dicom_signature(in)) return std::nullopt;
-  detail::check_dicom_structure(path);
+  detail::check_dicom_structure(in, path);  // on the open file: one open and buffer per file, not two
   in.clear();
   in.seekg(0);
   gdcm::Reader reader;

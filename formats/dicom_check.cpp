@@ -104,12 +104,15 @@ class Source {
 //! of the stream for each would be two system calls.
 class FileSource final : public Source {
  public:
-  explicit FileSource(std::ifstream& in) : in_(in) {}
+  FileSource(std::ifstream& in, std::uint64_t size) : in_(in), size_(size) {}
   void read(std::uint64_t at, unsigned char* to, std::size_t n) override {
     if (at < base_ || at + n > base_ + block_.size()) {
       in_.clear();
       in_.seekg(static_cast<std::streamoff>(at));
-      block_.resize(std::max<std::size_t>(n, block_size));
+      // No more than the file holds from `at` on: a block is zero-filled before it is read into,
+      // and most files are smaller than one block.
+      const std::uint64_t left = at < size_ ? size_ - at : 0;
+      block_.resize(std::max<std::size_t>(n, static_cast<std::size_t>(std::min<std::uint64_t>(block_size, left))));
       in_.read(block_.data(), static_cast<std::streamsize>(block_.size()));
       block_.resize(static_cast<std::size_t>(std::max<std::streamsize>(0, in_.gcount())));
       base_ = at;
@@ -121,6 +124,7 @@ class FileSource final : public Source {
  private:
   static constexpr std::size_t block_size = std::size_t{1} << 14;
   std::ifstream& in_;
+  std::uint64_t size_;
   std::string block_;
   std::uint64_t base_ = 0;
 };
@@ -386,12 +390,20 @@ void check_deflated_data_set(std::ifstream& in, std::uint64_t at, const std::str
 }  // namespace
 
 void check_dicom_structure(const std::string& path) {
-  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw core::InputError("cannot open file", {path});
-  const auto size = static_cast<std::uint64_t>(in.tellg());
+  check_dicom_structure(in, path);
+}
+
+void check_dicom_structure(std::ifstream& in, const std::string& path) {
+  in.clear();
+  in.seekg(0, std::ios::end);
+  const std::streamoff end = in.tellg();
+  if (end < 0) throw core::InputError("cannot read the file", {path});
+  const auto size = static_cast<std::uint64_t>(end);
   // One block read serves the preamble, the meta group and the first elements (a seek and a read
   // per meta element were most of the check's cost on a small file).
-  FileSource file(in);
+  FileSource file(in, size);
   std::uint64_t at = 0;
   std::string syntax;
   try {

@@ -3,6 +3,7 @@
 //! a short file that declares a 4 GB element makes it allocate and zero-fill 4 GB, and a file cut
 //! inside an element header or value fails an assertion in Debian's GDCM (SIGABRT, no message).
 
+#include <fstream>
 #include <string>
 
 namespace formats::detail {
@@ -18,5 +19,7 @@ namespace formats::detail {
 //! is missing.
 //! \throw core::InputError naming `path` and the byte of the first element that does not fit.
 void check_dicom_structure(const std::string& path);
+//! The same on `in`, the file `path` already open (in binary mode); leaves its position anywhere.
+void check_dicom_structure(std::ifstream& in, const std::string& path);
 
 }  // namespace formats::detail

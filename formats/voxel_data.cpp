@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 #include <unordered_set>
 
@@ -90,9 +91,16 @@ const char* name_of(SampleType type) {
 // ---------------------------------------------------------------------------------------------
 // ByteSource
 
+// The compressed bytes are read 256 KiB at a time, or in one read when the stored data is smaller:
+// a buffer sized to a small file, left unfilled (zero-filling 256 KiB for a file of a few hundred
+// bytes was a quarter of the cost of reading a small .nii.gz).
 struct ByteSource::Inflater {
+  explicit Inflater(std::uint64_t stored_bytes)
+      : input_size(static_cast<std::size_t>(std::clamp<std::uint64_t>(stored_bytes, 4096, std::uint64_t(1) << 18))),
+        input(new unsigned char[input_size]) {}
   z_stream stream{};
-  std::vector<unsigned char> input = std::vector<unsigned char>(std::size_t(1) << 18);
+  std::size_t input_size;
+  std::unique_ptr<unsigned char[]> input;
   bool is_open = false;
   ~Inflater() {
     if (is_open) inflateEnd(&stream);
@@ -121,7 +129,7 @@ ByteSource::ByteSource(const std::string& path, std::uint64_t offset, Compressio
   }
   stored_bytes_ = file_size - offset;
   if (compression_ != Compression::none) {
-    inflater_ = std::make_unique<Inflater>();
+    inflater_ = std::make_unique<Inflater>(stored_bytes_);
     // 15 + 32: a 32 KiB window, zlib or gzip header detected automatically.
     if (inflateInit2(&inflater_->stream, 15 + 32) != Z_OK) {
       std::fclose(file_);
@@ -149,9 +157,9 @@ std::size_t ByteSource::read_some(void* into, std::size_t n) {
   std::size_t delivered = 0;
   while (wanted > 0 && !is_finished_) {
     if (z.avail_in == 0) {
-      const std::size_t got = std::fread(inflater_->input.data(), 1, inflater_->input.size(), file_);
+      const std::size_t got = std::fread(inflater_->input.get(), 1, inflater_->input_size, file_);
       if (got == 0) break;  // the compressed stream ends before its end marker
-      z.next_in = inflater_->input.data();
+      z.next_in = inflater_->input.get();
       z.avail_in = static_cast<uInt>(got);
     }
     const uInt chunk = static_cast<uInt>(std::min<std::size_t>(wanted, 1u << 30));
@@ -165,8 +173,8 @@ std::size_t ByteSource::read_some(void* into, std::size_t n) {
     if (status == Z_STREAM_END) {
       // Another gzip member may follow (concatenated .gz files); anything else ends the data.
       if (z.avail_in == 0) {
-        const std::size_t got = std::fread(inflater_->input.data(), 1, inflater_->input.size(), file_);
-        z.next_in = inflater_->input.data();
+        const std::size_t got = std::fread(inflater_->input.get(), 1, inflater_->input_size, file_);
+        z.next_in = inflater_->input.get();
         z.avail_in = static_cast<uInt>(got);
       }
       if (z.avail_in >= 2 && z.next_in[0] == 0x1f && z.next_in[1] == 0x8b) {
@@ -310,7 +318,11 @@ Samples read_ascii(ByteSource& source, SampleType type, std::size_t count) {
   samples.count = count;
   samples.bytes.resize(checked_bytes(count, type, source.path()));
   const std::size_t width = size_of(type);
-  std::vector<char> chunk(std::size_t(1) << 16);
+  // 64 KiB at a time, or the stored bytes when fewer (compressed text may inflate past them: more
+  // reads then); unfilled, as every byte is read into before it is looked at.
+  const std::size_t chunk_size =
+      static_cast<std::size_t>(std::clamp<std::uint64_t>(source.stored_bytes(), 4096, std::uint64_t(1) << 16));
+  const std::unique_ptr<char[]> chunk(new char[chunk_size]);
   std::string token;
   std::uint64_t token_start = 0;
   std::size_t n = 0;
@@ -330,7 +342,7 @@ Samples read_ascii(ByteSource& source, SampleType type, std::size_t count) {
   };
   std::uint64_t at = 0;
   for (;;) {
-    const std::size_t got = source.read_some(chunk.data(), chunk.size());
+    const std::size_t got = source.read_some(chunk.get(), chunk_size);
     if (got == 0) break;
     for (std::size_t i = 0; i < got; ++i, ++at) {
       const char c = chunk[i];

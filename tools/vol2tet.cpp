@@ -93,7 +93,9 @@ core::cli::Spec spec() {
               "on the machine's speed")
       .option("min-component", 0, "drop connected components (6-connected) of fewer voxels, reported as dropped",
               core::cli::at_least(0))
-      .option("thin-size", 0.0, "facet and cell size on parts 1-2 voxels thick, mm (0 = the smallest voxel spacing)")
+      .option("thin-size", 0.0,
+              "facet size on parts 1-2 voxels thick, mm (0 = the smallest voxel spacing on labels that are at "
+              "least 15% such parts, vessels; 1.4 times it on the others' sheets and rims)")
       .flag("no-thin", "no finer sizes on thin parts")
       .flag("plain-labels",
             "the labels' surface at the 0.5 level of trilinear indicators, as marching cubes puts it, "
@@ -394,7 +396,8 @@ void run(const core::cli::Args& args, core::cli::Report& report) {
                                         {"min_dihedral", params.min_dihedral},
                                         {"max_dihedral", used.max_dihedral},
                                         {"surface_error", result.surface_error},
-                                        {"thin_size", result.thin_size}});
+                                        {"thin_size", result.thin_size},
+                                        {"thin_part_size", result.thin_part_size}});
   report.add("points", result.mesh.n_points());
   report.add("tets", result.mesh.n_tets());
   report.add("faces", result.mesh.faces.size());

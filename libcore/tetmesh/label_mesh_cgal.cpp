@@ -66,7 +66,8 @@ namespace {
 struct SizeField {
   const LabelBlock* block;
   double coarse;
-  double fine;
+  double fine;                                         // around thin parts of thin labels (kFineThinLabel)
+  double fine_part;                                    // around thin parts of other labels (kFineThinPart)
   const std::vector<double>* per_subdomain = nullptr;  // cells: coarse size by subdomain
   double grading = 0;                                  // cells: mm of size per voxel of depth
   double max_factor = 1;                               // cells: graded sizes stop at this multiple
@@ -86,7 +87,8 @@ struct SizeField {
       ijk[a] = static_cast<int>(std::min(std::max(u, 0.0), double(block->size[static_cast<std::size_t>(a)] - 1)));
     }
     const std::size_t at = label_stages::offset_of(block->size, ijk[0], ijk[1], ijk[2]);
-    if (!block->is_fine.empty() && block->is_fine[at] != 0) return std::min(size, fine);
+    if (!block->is_fine.empty() && block->is_fine[at] != 0)
+      return std::min(size, block->is_fine[at] == kFineThinLabel ? fine : fine_part);
     if (is_graded) size = std::min(max_factor * size, size + grading * block->depth[at]);
     return size;
   }
@@ -483,10 +485,13 @@ CgalMesh cgal_mesh_labels(const LabelBlock& block, const CgalCriteria& criteria,
             },
         params::bounding_object = bbox, params::relative_error_bound = criteria.relative_error_bound,
         params::p_rng = &random);
-    const SizeField facet_size{&block, criteria.facet_size, criteria.fine_facet_size};
-    const SizeField facet_distance{&block, criteria.facet_distance, criteria.fine_facet_distance};
+    const SizeField facet_size{&block, criteria.facet_size, criteria.fine_facet_size, criteria.thin_part_facet_size};
+    // Thin parts of thicker labels differ only in their facet size.
+    const SizeField facet_distance{&block, criteria.facet_distance, criteria.fine_facet_distance,
+                                   criteria.fine_facet_distance};
     const SizeField cell_size{&block,
                               criteria.cell_size.empty() ? 0.0 : criteria.cell_size[0],
+                              criteria.fine_cell_size,
                               criteria.fine_cell_size,
                               &criteria.cell_size,
                               criteria.grading,

@@ -15,13 +15,20 @@
 
 namespace core::detail {
 
+//! Which fine surface sampling a voxel of LabelBlock::is_fine gets.
+enum FineCode : std::uint8_t {
+  kFineThinLabel = 1,  //!< around thin parts of labels made mostly of them (vessels): CgalCriteria::fine_*
+  kFineThinPart = 2,   //!< around thin parts of other labels (sheets, rims): CgalCriteria::thin_part_facet_size
+};
+
 //! Subdomain indices per voxel (0 = outside, 1..n = selected labels), i fastest. The block must
 //! have a margin of background voxels so that every surface closes inside it.
 struct LabelBlock {
   std::array<int, 3> size{0, 0, 0};
   std::array<double, 3> spacing{1, 1, 1};
   std::vector<std::uint8_t> subdomain;
-  //! 1 where parts are thin (local thickness field), 0 elsewhere; empty = nowhere thin.
+  //! Per voxel, 0 or the FineCode of the thin parts around it (local thickness field); empty =
+  //! nowhere thin.
   std::vector<std::uint8_t> is_fine;
   //! Distance of each voxel to the nearest voxel on a boundary of the labels, whole voxels, at most
   //! 255; empty = cells are not graded.
@@ -35,7 +42,8 @@ struct LabelBlock {
 };
 
 //! Mesh_3 criteria, millimetres and degrees. Cells of subdomain s get cell_size[s] (index 0 unused);
-//! the fine values apply where LabelBlock::is_fine is set (at the nearest voxel).
+//! the fine values apply where LabelBlock::is_fine is kFineThinLabel, thin_part_facet_size (with the
+//! coarse distance and cell size) where it is kFineThinPart (at the nearest voxel).
 struct CgalCriteria {
   double facet_angle = 30;
   double facet_size = 2;
@@ -45,6 +53,7 @@ struct CgalCriteria {
   double fine_facet_size = 1;
   double fine_facet_distance = 0.25;
   double fine_cell_size = 1;
+  double thin_part_facet_size = 1.4;
   //! Cells deeper inside get larger: cell_size + grading * LabelBlock::depth (grading in mm per voxel of
   //! depth), at most max_cell_factor * cell_size; 0 = uniform.
   double grading = 0;

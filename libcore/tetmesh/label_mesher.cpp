@@ -37,6 +37,11 @@ constexpr double kMinThinFraction = 0.15;
 // 1.6 keeps the mean distance to the labels' marching-cubes surface (itself about 6% smaller than
 // the voxels on vessels) at 0.12 mm, where 2 makes it 0.13.
 constexpr double kStrengthGain = 1.6;
+// The facet size on the thin parts of labels that are not thin labels (thickness.h), in voxels: a
+// sheet or rim is found once both its sides carry surface points, and the voxel check finds the
+// rest. The frog's stomach alone: 12% fewer tets than at 1 voxel, Hausdorff max 0.97 mm both ways;
+// on vessels (blood) 1.4 voxels cut their sections to -2.4% of the voxel volume.
+constexpr double kThinPartSize = 1.4;
 
 // Everything made from the volume before CGAL runs: the block, its components and thin parts, the seeds.
 struct Prepared {
@@ -82,7 +87,9 @@ LabelMeshResult mesh_labels(const Volume& volume, const LabelMeshParams& given, 
   Prepared p = prepare(volume, params, name, result);
   const GridGeometry& g = volume.geometry();
   const double voxel = std::min({g.spacing[0], g.spacing[1], g.spacing[2]});
-  result.thin_size = p.thin.voxels > 0 ? (params.thin_size > 0 ? params.thin_size : voxel) : 0;
+  result.thin_size = p.thin.thin_label_voxels > 0 ? (params.thin_size > 0 ? params.thin_size : voxel) : 0;
+  result.thin_part_size =
+      p.thin.voxels > p.thin.thin_label_voxels ? (params.thin_size > 0 ? params.thin_size : kThinPartSize * voxel) : 0;
   result.surface_error = params.surface_error > 0 ? params.surface_error : voxel / 100;
   result.prepare_seconds = seconds_since(prepare_start);
 
@@ -98,9 +105,10 @@ LabelMeshResult mesh_labels(const Volume& volume, const LabelMeshParams& given, 
     result.criteria.min_dihedral = params.min_dihedral;
     result.criteria.max_dihedral = params.max_dihedral;
     const detail::CgalCriteria criteria =
-        cgal_criteria(result.criteria, p.selection, result.thin_size, result.surface_error);
+        cgal_criteria(result.criteria, p.selection, result.thin_size, result.thin_part_size, result.surface_error);
     for (std::size_t n = p.seeds.component_seeds; n < p.seeds.points.size(); ++n)
-      p.seeds.points[n].min_spacing = 0.7 * criteria.fine_facet_size;
+      p.seeds.points[n].min_spacing =
+          0.7 * (result.thin_size > 0 ? criteria.fine_facet_size : criteria.thin_part_facet_size);
     result.tries.clear();
     BestTry best = run_tries(p.selection, g, criteria, p.seeds.points, params, result.surface_error, result);
     const std::size_t tets = best.mesh.tets.size();

@@ -68,8 +68,10 @@ struct LabelMeshParams {
   double phase_time_limit = 0;    //!< seconds per optimisation phase of one try, 0 = none
   std::size_t min_component = 0;  //!< components of fewer voxels are dropped on purpose (reported)
   bool thin_sizing = true;        //!< finer sizes where parts are 1-2 voxels thick
-  double thin_size = 0;           //!< facet and cell size there, mm; 0 = the smallest voxel spacing
-  double surface_error = 0;       //!< error of surface points, mm; 0 = 1/100 of the smallest spacing
+  //! Facet size there, mm; 0 = the smallest voxel spacing on labels made mostly of thin parts
+  //! (vessels), 1.4 times it on the thin parts of other labels (sheets, rims).
+  double thin_size = 0;
+  double surface_error = 0;  //!< error of surface points, mm; 0 = 1/100 of the smallest spacing
   //! The labelling function keeps thin labels' voxel volume (thin voxels vote with strengths that
   //! grow with their convex edges) rather than being the 0.5 level of trilinear indicators, which
   //! cuts vessels and corners (label_stages/label_function.h).
@@ -150,7 +152,8 @@ struct LabelMeshResult {
   std::size_t cavities = 0;        //!< background parts enclosed by the labels (6-connected), each seeded
   std::size_t initial_points = 0;  //!< surface points of the best try before refinement
   double surface_error = 0;        //!< mm, as used
-  double thin_size = 0;            //!< mm, as used (0 when nothing is thin or thin sizing is off)
+  double thin_size = 0;            //!< mm, as used on thin labels (0 when none is thin or thin sizing is off)
+  double thin_part_size = 0;       //!< mm, as used on the thin parts of other labels (0 when they have none)
   MeshCriteria criteria;           //!< as used (the last round's, when max_tets coarsened)
   int size_rounds = 1;             //!< meshes made to fit max_tets (1 = the sizes asked for were enough)
   double prepare_seconds = 0;      //!< components, thickness field, seeds

@@ -26,7 +26,8 @@ MeshCriteria resolve_criteria(const LabelMeshParams& p, double voxel, double sca
   return c;
 }
 
-detail::CgalCriteria cgal_criteria(const MeshCriteria& m, const Selection& s, double thin_size, double surface_error) {
+detail::CgalCriteria cgal_criteria(const MeshCriteria& m, const Selection& s, double thin_size, double thin_part_size,
+                                   double surface_error) {
   const LabelBlock& b = s.block;
   detail::CgalCriteria criteria;
   criteria.facet_angle = m.facet_angle;
@@ -38,13 +39,13 @@ detail::CgalCriteria cgal_criteria(const MeshCriteria& m, const Selection& s, do
     const auto it = m.label_cell_size.find(s.label_of[sub]);
     if (it != m.label_cell_size.end()) criteria.cell_size[sub] = it->second;
   }
-  if (thin_size > 0) {
-    // Only the surface sampling is finer: a sheet is found once its two sides carry surface points;
-    // finer cells or a tighter distance there multiplied the tets (and Lloyd's time) several times.
-    criteria.fine_facet_size = std::min(m.facet_size, thin_size);
-    criteria.fine_facet_distance = m.facet_distance;
-    criteria.fine_cell_size = m.cell_size;
-  }
+  // Only the surface sampling is finer on thin parts: a sheet is found once its two sides carry
+  // surface points; finer cells or a tighter distance there multiplied the tets (and Lloyd's time)
+  // several times.
+  criteria.fine_facet_distance = m.facet_distance;
+  criteria.fine_cell_size = m.cell_size;
+  if (thin_size > 0) criteria.fine_facet_size = std::min(m.facet_size, thin_size);
+  if (thin_part_size > 0) criteria.thin_part_facet_size = std::min(m.facet_size, thin_part_size);
   criteria.grading = m.grading * std::min({b.spacing[0], b.spacing[1], b.spacing[2]});  // depth is in voxels
   criteria.max_cell_factor = m.max_cell_factor;
   double diagonal = 0;

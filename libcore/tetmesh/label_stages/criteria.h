@@ -11,8 +11,10 @@ namespace core::label_stages {
 //! times `scale` (the coarsening towards max_tets).
 MeshCriteria resolve_criteria(const LabelMeshParams& p, double voxel, double scale);
 
-//! CGAL's criteria for the subdomains of `s`; `thin_size` 0 = nothing is thin.
-detail::CgalCriteria cgal_criteria(const MeshCriteria& m, const Selection& s, double thin_size, double surface_error);
+//! CGAL's criteria for the subdomains of `s`: `thin_size` on the thin parts of thin labels,
+//! `thin_part_size` on those of other labels (0 = none of them).
+detail::CgalCriteria cgal_criteria(const MeshCriteria& m, const Selection& s, double thin_size, double thin_part_size,
+                                   double surface_error);
 
 //! CGAL's optional phases (Lloyd, perturbation, exudation) as asked for.
 detail::CgalQualityPlan quality_plan(const LabelMeshParams& params);

@@ -92,6 +92,15 @@ ThinParts find_thin_parts(LabelBlock& b, Components& c, std::size_t n_subdomains
     }
   }
   for (auto& v : is_thin) v = v == 3;
+  std::vector<std::size_t> voxels(n_subdomains, 0);
+  for (const std::uint8_t v : b.subdomain) ++voxels[v];
+  thin.is_thin_label.assign(n_subdomains, false);
+  for (std::size_t s = 1; s < n_subdomains; ++s) {
+    thin.is_thin_label[s] =
+        static_cast<double>(thin.per_subdomain[s]) >= kThinLabelFraction * static_cast<double>(voxels[s]) &&
+        thin.per_subdomain[s] > 0;
+    if (thin.is_thin_label[s]) thin.thin_label_voxels += thin.per_subdomain[s];
+  }
   if (thin.voxels > 0) {
     // Sizes are looked up at the nearest voxel of points on and near the surface: the fine region
     // reaches two voxels around the thin parts, into their neighbours and the background.
@@ -105,9 +114,12 @@ ThinParts find_thin_parts(LabelBlock& b, Components& c, std::size_t n_subdomains
           if (di * di + dj * dj + dk * dk <= 4)
             ball.push_back(static_cast<std::size_t>(di) + static_cast<std::size_t>(dj) * sy +
                            static_cast<std::size_t>(dk) * sz);
-    for (std::size_t n = 0; n < is_thin.size(); ++n)
-      if (is_thin[n])
-        for (const std::size_t d : ball) b.is_fine[n + d] = 1;
+    for (std::size_t n = 0; n < is_thin.size(); ++n) {
+      if (!is_thin[n]) continue;
+      const std::uint8_t code = thin.is_thin_label[b.subdomain[n]] ? detail::kFineThinLabel : detail::kFineThinPart;
+      for (const std::size_t d : ball)
+        if (b.is_fine[n + d] != detail::kFineThinLabel) b.is_fine[n + d] = code;
+    }
   }
   return thin;
 }

@@ -166,10 +166,32 @@ TEST(MeshLabels, ThinSheetIsFoundThinAndBlobIsNot) {
   ASSERT_EQ(r.labels.size(), 2u);
   EXPECT_EQ(r.labels[0].thin_voxels, 16u * 16u);
   EXPECT_EQ(r.labels[1].thin_voxels, 0u);
-  EXPECT_EQ(r.thin_size, 1);
+  EXPECT_EQ(r.thin_size, 1);  // the sheet is all thin: a thin label, sampled at one voxel
+  EXPECT_EQ(r.thin_part_size, 0);
   EXPECT_EQ(r.labels[0].components_meshed, 1u);
   EXPECT_EQ(r.labels[1].components_meshed, 1u);
   EXPECT_GT(r.labels[0].volume, 0.5 * r.labels[0].voxel_volume);
+}
+
+// A thick cube with a fin two voxels thick: its thin part is sampled at 1.4 voxels, not 1 (it is
+// not a thin label), unless a thin size is given.
+TEST(MeshLabels, ThinPartsOfAThickLabelGetTheirOwnSize) {
+  const core::Volume v = test::label_volume(test::geometry_of({24, 16, 16}), [](int i, int j, int k) {
+    if (i >= 2 && i <= 11 && j >= 2 && j <= 13 && k >= 2 && k <= 13) return 1;
+    if (i >= 12 && i <= 19 && j >= 4 && j <= 11 && k >= 7 && k <= 8) return 1;  // the fin
+    return 0;
+  });
+  core::LabelMeshParams p = fast_params();
+  p.min_dihedral = 0;
+  const auto r = core::mesh_labels(v, p, "fin");
+  ASSERT_EQ(r.labels.size(), 1u);
+  EXPECT_EQ(r.labels[0].thin_voxels, 7u * 8 * 2);  // all but the fin's column beside the cube
+  EXPECT_EQ(r.thin_size, 0);
+  EXPECT_DOUBLE_EQ(r.thin_part_size, 1.4);
+  p.thin_size = 0.8;
+  const auto given = core::mesh_labels(v, p, "fin");
+  EXPECT_EQ(given.thin_size, 0);
+  EXPECT_DOUBLE_EQ(given.thin_part_size, 0.8);
 }
 
 // Cells grow with the distance to the boundary: fewer tets inside a big ball, the same surface

@@ -97,6 +97,11 @@ std::vector<std::uint8_t> voxel_strengths(const detail::LabelBlock& b, double mi
     const int fx = foreign[n] & 3, fy = (foreign[n] >> 2) & 3, fz = foreign[n] >> 4;
     return static_cast<std::uint8_t>(fx * fy + fy * fz + fz * fx);
   };
+  // Labels on both sides along two axes or three: a pit or a hole one voxel wide, which open
+  // background may adjoin (so the voxel need not be thin), as at a pit in a vessel's wall.
+  const auto is_pit = [&](std::size_t n) {
+    return int{(foreign[n] & 3) == 2} + int{((foreign[n] >> 2) & 3) == 2} + int{(foreign[n] >> 4) == 2} >= 2;
+  };
   std::vector<std::size_t> voxels(256, 0), thin(256, 0);
   for (std::size_t k = 1; k + 1 < nz; ++k)
     for (std::size_t j = 1; j + 1 < ny; ++j)
@@ -132,7 +137,7 @@ std::vector<std::uint8_t> voxel_strengths(const detail::LabelBlock& b, double mi
             for (const std::size_t m : {n - step[a], n + step[a]})
               is_beside = is_beside || (code[m] != 0 && b.subdomain[m] != 0);
           if (!is_beside) continue;
-          if (is_thin(n, 0)) code[n] = convex_edges(n);
+          if (is_thin(n, 0) || is_pit(n)) code[n] = convex_edges(n);
         }
   }
   return code;

@@ -37,9 +37,11 @@ namespace core::label_stages {
 //!   of their voxels thin get a code; everything else, the background and the block's outer layer
 //!   keep 0. With `with_crevices`, thin background voxels (a crevice or pit one or two voxels wide)
 //!   that are 6-neighbours of a coded labelled voxel get their own code the
-//!   same way: the strengthened walls of a crevice between thin parts would otherwise push it shut
-//!   (the frog's blood and nerve: their surfaces up to 1.06 mm from their marching-cubes surfaces
-//!   where a one-voxel crevice ends).
+//!   same way, and so do such background voxels with labels on both sides along two axes or three
+//!   (a pit or hole one voxel wide, open background above it or not): the strengthened walls of a
+//!   crevice or pit between thin parts would otherwise push it shut (the frog's blood and nerve:
+//!   their surfaces up to 1.06 mm from their marching-cubes surfaces where a one-voxel crevice
+//!   ends; the nerve 1.03 mm at a pit in a sheet's top).
 std::vector<std::uint8_t> voxel_strengths(const detail::LabelBlock& b, double min_thin_fraction,
                                           bool with_crevices = true);
 

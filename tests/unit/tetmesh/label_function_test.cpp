@@ -177,6 +177,31 @@ TEST(VoxelStrengths, CrevicesBetweenThinWallsStayOpen) {
   EXPECT_GT(v_open, v_strong) << "plain " << v_plain << ", strong " << v_strong;
 }
 
+TEST(VoxelStrengths, PitsInThinWallsStayOpen) {
+  // A sheet two voxels thick (z 3..4, x and y 2..8) with a one-voxel pit in its top layer at
+  // (5, 5, 4), open to the background above, which is not thin there (the frog's nerve alone missed
+  // such a pit by 1.03 mm). The pit's walls have a convex edge each, so they are strengthened.
+  const auto b0 = block_of(11, [](int i, int j, int k) {
+    return k >= 3 && k <= 4 && i >= 2 && i <= 8 && j >= 2 && j <= 8 && !(i == 5 && j == 5 && k == 4);
+  });
+  const auto codes = core::label_stages::voxel_strengths(b0, 0);
+  EXPECT_EQ(code_at(b0, codes, 4, 5, 4), 1);  // a wall: 1x1
+  EXPECT_EQ(code_at(b0, codes, 5, 5, 4), 8);  // the pit: 2x2 + 2x1 + 1x2
+  EXPECT_EQ(code_at(b0, codes, 5, 5, 5), 0);  // open background above it
+  EXPECT_EQ(code_at(b0, codes, 3, 3, 5), 0);  // above the flat top
+  // The pit's background within its voxel (x, y 4.5..5.5, z 3.5..4.5), against the same walls with
+  // the pit left without a strength.
+  auto shut = b0, open = b0;
+  open.strength = codes;
+  shut.strength = codes;
+  shut.strength[static_cast<std::size_t>(5 + 11 * (5 + 11 * 4))] = 0;
+  const double lo[3] = {4.5, 4.5, 3.5}, hi[3] = {5.5, 5.5, 4.5};
+  const double v_plain = open_volume(b0, lo, hi, 16), v_shut = open_volume(shut, lo, hi, 16),
+               v_open = open_volume(open, lo, hi, 16);
+  EXPECT_LT(v_shut, v_plain) << "the walls' strengths narrow the pit";
+  EXPECT_GT(v_open, v_plain) << "shut " << v_shut;
+}
+
 struct Shape {
   const char* name;
   int n;

@@ -627,7 +627,7 @@ class Builder {
     }
   }
 
-  static constexpr double kBackgroundWeight = 0.5;
+  static constexpr double kBackgroundWeight = 0.25;
   static constexpr double kWorthwhile = 0.05;  // mm
   static constexpr int kStraight = -2;         // a junction curve without an inner point
   static constexpr double kInset = 0.05;  // of a voxel: how far meeting points stay from a cube's sides

@@ -29,7 +29,9 @@
 //!   marching-cubes surfaces in the cube, and each pair of labels' boundary
 //!   loop (its face segments and the junction curves along it) is fanned from
 //!   an inner point nearest to the two labels' own surfaces (the background's
-//!   own surface is that of all labels together, and counts half). An inner
+//!   own surface is that of all labels together, and counts a quarter: the
+//!   gap between the labels' own surfaces goes to the background first, so
+//!   each label's volume stays nearer its own surface's). An inner
 //!   point that brings its labels less than 0.05 mm nearer is left out (a
 //!   straight curve; a patch triangulated from its loop). Where the meeting
 //!   points do not pair up that simply (a face with four labels, a triple on

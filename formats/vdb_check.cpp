@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <cstdint>
 #include <cstring>
 #include <istream>
@@ -317,6 +318,21 @@ void check_transform(Cursor& c) {
   c.fail("unknown transform type '" + type + "'", type_at);
 }
 
+// io::Archive::readHeader reads the UUID with boost's `operator>>`, a formatted read that skips
+// white space: a UUID holding a space or a form feed makes OpenVDB read past its 36 bytes, so the
+// rest of the file would be read at another offset than this check read it. Only the 8-4-4-4-12
+// hexadecimal digits and hyphens are taken.
+void check_uuid(Cursor& c) {
+  c.need(36, "the UUID");
+  for (std::size_t i = 0; i < 36; ++i) {
+    const unsigned char ch = c.here()[i];
+    const bool is_hyphen_place = i == 8 || i == 13 || i == 18 || i == 23;
+    if (is_hyphen_place ? ch != '-' : !std::isxdigit(ch))
+      c.fail("the UUID is not 36 hexadecimal digits and hyphens (8-4-4-4-12)", c.at() + i);
+  }
+  c.skip(36, "the UUID");
+}
+
 bool ends_with(const std::string& s, const std::string& end) {
   return s.size() >= end.size() && s.compare(s.size() - end.size(), end.size(), end) == 0;
 }
@@ -380,7 +396,7 @@ void check_vdb_stream(std::string& bytes, const std::string& name, bool is_decom
              std::to_string(oldest_version) + " to " + std::to_string(newest_version) + ")");
   c.skip(8, "the library version");
   const bool has_offsets = c.read<std::uint8_t>("the grid-offsets flag") != 0;
-  c.skip(36, "the UUID");
+  check_uuid(c);
 
   check_metadata(c, "file metadata", is_registered_metadata);
   const std::size_t count_at = c.at();

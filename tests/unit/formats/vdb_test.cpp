@@ -242,6 +242,30 @@ TEST(Vdb, LyingSizesInAForeignFileAreRefused) {
   expect_lying_sizes_read_or_refused(whole, 5);
 }
 
+// OpenVDB reads the UUID with a formatted read that skips white space: a form feed in it (a fuzzer's
+// find) made OpenVDB read the file one byte further on than the structure check had, and take the
+// next field's bytes for a 1.4 GB string length. Such a UUID is refused at its byte, before OpenVDB.
+TEST(Vdb, UuidHoldingWhiteSpaceIsRefusedAtItsByte) {
+  test::TempDir dir;
+  const std::string whole = written_by_openvdb(foreign_image(false), dir);
+  constexpr std::size_t uuid_at = 21, digit = 20;  // "xxxxxxxx-xxxx-xxxx-" then a hex digit
+  std::string replaced = whole, inserted = whole;
+  replaced[uuid_at + digit] = '\f';
+  inserted.insert(uuid_at + digit, 1, '\f');
+  for (const std::string* bytes : {&replaced, &inserted}) {
+    try {
+      from_bytes(*bytes);
+      ADD_FAILURE() << "read a UUID holding a form feed";
+    } catch (const core::InputError& error) {
+      EXPECT_NE(std::string(error.what()).find("UUID"), std::string::npos) << error.what();
+      EXPECT_EQ(error.where().byte, static_cast<std::int64_t>(uuid_at + digit));
+    }
+  }
+  std::string hyphen_missing = whole;
+  hyphen_missing[uuid_at + 8] = 'a';
+  EXPECT_THROW(from_bytes(hyphen_missing), core::InputError);
+}
+
 // An int16 CT and a uint8 scan: grids of their own type, written and read back exactly; the grid's
 // type and the "value_type" metadata say the type, as OpenVDB's own reader sees them.
 core::Volume integer_image(core::ValueType type, int lo, int hi) {

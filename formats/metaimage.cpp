@@ -6,6 +6,7 @@
 #include "formats/header_text.h"
 #include "formats/voxel_data.h"
 #include "libcore/errors.h"
+#include "libcore/io/log.h"
 
 namespace formats {
 namespace {
@@ -69,18 +70,36 @@ class Header {
 SampleType sample_type(const Header& header) {
   const Field& f = header.require("elementtype");
   static const std::map<std::string, SampleType> types = {
-      {"met_uchar", SampleType::u8},        {"met_char", SampleType::i8},
-      {"met_ushort", SampleType::u16},      {"met_short", SampleType::i16},
-      {"met_uint", SampleType::u32},        {"met_int", SampleType::i32},
-      {"met_ulong", SampleType::u32},       {"met_long", SampleType::i32},
-      {"met_ulong_long", SampleType::u64},  {"met_long_long", SampleType::i64},
-      {"met_float", SampleType::f32},       {"met_double", SampleType::f64}};
+      {"met_uchar", SampleType::u8},      {"met_char", SampleType::i8},   {"met_ushort", SampleType::u16},
+      {"met_short", SampleType::i16},     {"met_uint", SampleType::u32},  {"met_int", SampleType::i32},
+      {"met_ulong", SampleType::u32},     {"met_long", SampleType::i32},  {"met_ulong_long", SampleType::u64},
+      {"met_long_long", SampleType::i64}, {"met_float", SampleType::f32}, {"met_double", SampleType::f64}};
   std::string name = detail::lowercase(f.value);
   // With one channel, the _ARRAY forms hold the same samples.
   if (name.size() > 6 && name.compare(name.size() - 6, 6, "_array") == 0) name.resize(name.size() - 6);
   const auto it = types.find(name);
   if (it == types.end()) throw header.error("unsupported ElementType " + f.value, f);
   return it->second;
+}
+
+}  // namespace
+
+namespace {
+
+//! The voxels were read from more compressed bytes than CompressedDataSize declares (the thesis
+//! frog: 260,020 declared, 262,087 in the file). They are read all the same, but VTK's and ITK's
+//! readers stop at the declared size and so get fewer voxels than medmesh: said once per file.
+void warn_past_declared_size(const Header& header, const detail::ByteSource& source) {
+  if (!source.is_compressed()) return;
+  const Field* f = header.find({"compresseddatasize"});
+  std::int64_t declared = 0;
+  if (!f || !detail::parse_integer(f->value, declared) || declared < 0) return;
+  const std::uint64_t read = source.read_offset() - source.start_offset();
+  if (read <= static_cast<std::uint64_t>(declared)) return;
+  core::log::warn("the compressed voxel data is longer than CompressedDataSize: " + std::to_string(declared) +
+                  " bytes declared, " + std::to_string(read) +
+                  " read (MetaIO, the reader of VTK and ITK, stops at the declared size and so reads fewer voxels) (" +
+                  source.path() + ")");
 }
 
 }  // namespace
@@ -95,7 +114,8 @@ core::Volume read_metaimage_volume(const std::string& path, const VolumeReadOpti
     const auto equals = text.find('=');
     if (equals == std::string::npos)
       throw core::ParseError("expected 'Key = Value', got '" + text + "'", core::Location::at_line(path, line.line));
-    fields[detail::lowercase(detail::trim(text.substr(0, equals)))] = {detail::trim(text.substr(equals + 1)), line.line};
+    fields[detail::lowercase(detail::trim(text.substr(0, equals)))] = {detail::trim(text.substr(equals + 1)),
+                                                                       line.line};
   }
   const Header header(path, std::move(fields));
   if (lines.empty() || !is_data_file_line(lines.back().text))
@@ -121,21 +141,22 @@ core::Volume read_metaimage_volume(const std::string& path, const VolumeReadOpti
     sizes.push_back(static_cast<std::size_t>(d));
   }
   const std::size_t frames = n == 4 ? sizes[3] : 1;
-  std::vector<std::size_t> spatial(sizes.begin(), sizes.begin() + static_cast<std::ptrdiff_t>(std::min<std::size_t>(n, 3)));
+  std::vector<std::size_t> spatial(sizes.begin(),
+                                   sizes.begin() + static_cast<std::ptrdiff_t>(std::min<std::size_t>(n, 3)));
   if (spatial.size() == 2) spatial.push_back(1);
   const std::size_t voxels = detail::checked_voxel_count(spatial, options.max_voxels, path);
   if (frames > 1 && options.frame < 0)
     throw core::InputError("4-D image with " + std::to_string(frames) + " frames: pick one with --frame", {path});
   const std::size_t frame = options.frame < 0 ? 0 : static_cast<std::size_t>(options.frame);
   if (frame >= frames)
-    throw core::InputError("frame " + std::to_string(frame) + " does not exist (the image has " +
-                               std::to_string(frames) + ")",
-                           {path});
+    throw core::InputError(
+        "frame " + std::to_string(frame) + " does not exist (the image has " + std::to_string(frames) + ")", {path});
 
   // Geometry: spatial axes only (a 4th axis carries time, not millimetres).
   std::vector<double> spacing(n, 1.0), origin(n, 0.0), matrix(n * n, 0.0);
   for (std::size_t a = 0; a < n; ++a) matrix[a * n + a] = 1;
-  if (const Field* f = header.find({"elementspacing", "elementsize"})) spacing = header.numbers(*f, n, "ElementSpacing");
+  if (const Field* f = header.find({"elementspacing", "elementsize"}))
+    spacing = header.numbers(*f, n, "ElementSpacing");
   if (const Field* f = header.find({"offset", "origin", "position"})) origin = header.numbers(*f, n, "Offset");
   if (const Field* f = header.find({"transformmatrix", "orientation", "rotation"}))
     matrix = header.numbers(*f, n * n, "TransformMatrix");
@@ -177,15 +198,17 @@ core::Volume read_metaimage_volume(const std::string& path, const VolumeReadOpti
   const std::size_t frame_bytes = voxels * width;
   if (const Field* f = header.find({"headersize"})) {
     std::int64_t skip = 0;
-    if (!detail::parse_integer(f->value, skip) || skip < -1) throw header.error("bad HeaderSize '" + f->value + "'", *f);
+    if (!detail::parse_integer(f->value, skip) || skip < -1)
+      throw header.error("bad HeaderSize '" + f->value + "'", *f);
     if (skip == -1) {
       if (is_compressed || !is_binary) throw header.error("HeaderSize -1 needs uncompressed binary data", *f);
       detail::ByteSource probe(data_path, offset, detail::ByteSource::Compression::none);
       const std::uint64_t all = frame_bytes * frames;
       if (probe.stored_bytes() < all)
-        throw core::ParseError("voxel data ends early: the header needs " + std::to_string(all) + " bytes, the file holds " +
-                                   std::to_string(probe.stored_bytes()),
-                               core::Location::at_byte(data_path, static_cast<std::int64_t>(offset + probe.stored_bytes())));
+        throw core::ParseError(
+            "voxel data ends early: the header needs " + std::to_string(all) + " bytes, the file holds " +
+                std::to_string(probe.stored_bytes()),
+            core::Location::at_byte(data_path, static_cast<std::int64_t>(offset + probe.stored_bytes())));
       offset += probe.stored_bytes() - all;
     } else {
       offset += static_cast<std::uint64_t>(skip);
@@ -207,9 +230,12 @@ core::Volume read_metaimage_volume(const std::string& path, const VolumeReadOpti
   if (is_binary) {
     source.skip(static_cast<std::uint64_t>(frame) * frame_bytes, "voxel data");
     detail::BinarySamples samples(source, type, voxels, is_big_endian);
-    return detail::build_volume(samples, conversion, geometry, std::move(metadata), data_path);
+    core::Volume volume = detail::build_volume(samples, conversion, geometry, std::move(metadata), data_path);
+    warn_past_declared_size(header, source);
+    return volume;
   }
   detail::Samples all = detail::read_ascii(source, type, voxels * frames);
+  warn_past_declared_size(header, source);
   detail::MemorySamples samples(frames > 1 ? detail::select_frame(all, {voxels, frames}, 1, frame) : std::move(all));
   return detail::build_volume(samples, conversion, geometry, std::move(metadata), data_path);
 }

@@ -9,6 +9,7 @@
 #include "libcore/cli/tool_main.h"
 #include "libcore/errors.h"
 #include "libcore/volume/crop.h"
+#include "libcore/volume/held_bytes.h"
 #include "libcore/volume/volume.h"
 
 namespace {
@@ -118,7 +119,7 @@ void run(const core::cli::Args& args, core::cli::Report& report) {
   report.add("voxels", g.voxel_count());
   report.add("stored_voxels", volume.stored_voxels());
   report.add("dense_bytes", volume.dense_bytes());
-  report.add("stored_bytes", volume.memory_bytes());
+  report.add("stored_bytes", core::held_bytes(volume));  // what the volume holds (its block store), not a grid's figure
   if (input.format == formats::VolumeFormat::dicom) report.add("skipped_files", input.skipped_files);
 }
 

@@ -301,4 +301,12 @@ const LeafStore::Summary& LeafStore::summary() const {
   return summary_;
 }
 
+std::size_t LeafStore::held_bytes() const {
+  std::size_t bytes = sizeof(*this) + slabs_.capacity() * sizeof(Slab) + fills_.capacity() * sizeof(Fill);
+  for (const Slab& slab : slabs_)
+    bytes += slab.blocks.capacity() * sizeof(std::int32_t) + slab.tiles.capacity() * sizeof(double) +
+             slab.leaf_count * leaf_size * size_of(type_);
+  return bytes + summary_.regions.capacity() * sizeof(Region);
+}
+
 }  // namespace core

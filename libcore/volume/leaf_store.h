@@ -74,6 +74,10 @@ class LeafStore {
   };
   const Summary& summary() const;
 
+  //! Bytes the store holds now: its values (the leaves' own bytes, in type()), the block index of
+  //! each slab, tiles and fills (not the grid it would build: see summary().memory_bytes).
+  std::size_t held_bytes() const;
+
  private:
   // One slab of blocks (columns x rows of 8x8 columns of voxels, 8 slices deep).
   struct Slab {

@@ -11,6 +11,7 @@
 
 #include "libcore/errors.h"
 #include "libcore/util/loader_pages.h"
+#include "libcore/volume/held_bytes.h"
 #include "libcore/volume/leaf_store.h"
 #include "libcore/volume/vdb_access.h"
 
@@ -278,6 +279,11 @@ std::size_t Volume::stored_voxels() const {
 std::size_t Volume::memory_bytes() const {
   if (const LeafStore* store = impl_->pending()) return static_cast<std::size_t>(store->summary().memory_bytes);
   return static_cast<std::size_t>(impl_->grid->memUsage());
+}
+
+std::size_t held_bytes(const Volume& volume) {
+  if (const LeafStore* store = VdbAccess::pending_store(volume)) return store->held_bytes();
+  return static_cast<std::size_t>(VdbAccess::grid(volume)->memUsage());
 }
 
 std::size_t Volume::dense_bytes() const { return impl_->geometry.voxel_count() * size_of(impl_->type); }

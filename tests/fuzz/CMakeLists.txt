@@ -20,27 +20,11 @@ set(MEDMESH_FUZZ_COVERAGE -fsanitize-coverage-ignorelist=${MEDMESH_FUZZ_IGNORELI
 configure_file(${PROJECT_SOURCE_DIR}/libcore/version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/libcore/version.h
                @ONLY)
 
-# The parsers (formats/) and the libcore files they need: errors, logging, atomic outputs, the
-# sparse volume the readers build (its block store) and the .vdb reader reads (and the loader pages it gives
-# back); the .vdb writer's node streaming, which shares vdb.cpp's object file.
-# The readers are listed, not globbed: formats/ also holds writers and pages that need more of libcore.
-set(MEDMESH_FUZZ_FORMATS)
-foreach(name ply tetgen vtk_legacy vtu metaimage nifti nrrd dicom dicom_check dicom_list vdb vdb_check vdb_store voxel_data header_text
-             fem_tables)
-  list(APPEND MEDMESH_FUZZ_FORMATS ${PROJECT_SOURCE_DIR}/formats/${name}.cpp)
-endforeach()
-add_library(medmesh_fuzz_parsers STATIC
-  ${MEDMESH_FUZZ_FORMATS}
-  ${PROJECT_SOURCE_DIR}/libcore/fem/fe_model.cpp
-  ${PROJECT_SOURCE_DIR}/libcore/io/atomic_output.cpp
-  ${PROJECT_SOURCE_DIR}/libcore/io/log.cpp
-  ${PROJECT_SOURCE_DIR}/libcore/util/loader_pages.cpp
-  ${PROJECT_SOURCE_DIR}/libcore/volume/volume.cpp
-  ${PROJECT_SOURCE_DIR}/libcore/volume/volume_blocks.cpp
-  ${PROJECT_SOURCE_DIR}/libcore/volume/dense_block.cpp
-  ${PROJECT_SOURCE_DIR}/libcore/volume/leaf_store.cpp
-  ${PROJECT_SOURCE_DIR}/libcore/volume/volume_builder.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_support.cpp)
+# The parsers (formats/) and the libcore files they need: formats/parser_sources.cmake, checked
+# against the normal build by tests/tools/fuzz/parser_sources.sh.
+include(${PROJECT_SOURCE_DIR}/formats/parser_sources.cmake)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/formats/parser_sources.cmake)
+add_library(medmesh_fuzz_parsers STATIC ${MEDMESH_PARSER_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_support.cpp)
 target_include_directories(medmesh_fuzz_parsers PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_compile_options(medmesh_fuzz_parsers PUBLIC ${MEDMESH_SANITIZE} PRIVATE -fsanitize=fuzzer-no-link ${MEDMESH_FUZZ_COVERAGE})
 target_link_options(medmesh_fuzz_parsers PUBLIC -fsanitize=address,undefined)

@@ -42,6 +42,11 @@ for input in e.mhd e.nii.gz e.nrrd; do
   peak=$(json "$input.json" 'j["peak_memory_bytes"]')
   [ "$peak" -lt "$dense" ] || fail "$input: peak memory $peak bytes, not below the 8-bit dense size $dense"
   [ "$(json "$input.json" 'j["stored_voxels"]')" = 1 ] || fail "$input: $(json "$input.json" 'j["stored_voxels"]') voxels stored, expected 1"
+  # stored_bytes: what the volume held, its block store (no grid is built): one block of 512 values
+  # and the index of the one slab that is not empty, tens of kilobytes (OpenVDB's figure for the grid
+  # it would build is larger).
+  held=$(json "$input.json" 'j["stored_bytes"]')
+  [ "$held" -ge 512 ] && [ "$held" -le 65536 ] || fail "$input: stored_bytes $held, expected one block and a small index"
   volinfo "$input.vdb" --json >"$input.info.json"
   [ "$(json "$input.info.json" 'j["value_range"]["max"]')" = 3.0 ] || fail "$input: the voxel of the last slice is lost"
   echo "$input: peak $((peak / 1048576)) MiB for a $((dense / 1048576)) MiB 8-bit volume"

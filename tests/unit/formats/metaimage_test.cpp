@@ -61,7 +61,8 @@ std::string header(const std::string& type, bool msb, const std::string& data_fi
   return "ObjectType = Image\nNDims = 3\nBinaryData = True\nBinaryDataByteOrderMSB = " +
          std::string(msb ? "True" : "False") + "\n" + extra +
          "TransformMatrix = 0.8 0.6 0 -0.6 0.8 0 0 0 1\nOffset = -12.5 40.25 3\nElementSpacing = 0.5 0.75 2\n"
-         "DimSize = 5 4 3\nElementType = " + type + "\nElementDataFile = " + data_file + "\n";
+         "DimSize = 5 4 3\nElementType = " +
+         type + "\nElementDataFile = " + data_file + "\n";
 }
 
 std::vector<double> values(const TypeCase& t) {
@@ -95,8 +96,7 @@ TEST(MetaImage, EveryTypeBothByteOrdersRawAndCompressed) {
         const std::vector<double> v = values(t);
         const std::string data = compressed ? zlib(t.encode(v, msb)) : t.encode(v, msb);
         test::write_file(dir.file("d.raw"), data);
-        test::write_file(dir.file("h.mhd"),
-                         header(t.name, msb, "d.raw", compressed ? "CompressedData = True\n" : ""));
+        test::write_file(dir.file("h.mhd"), header(t.name, msb, "d.raw", compressed ? "CompressedData = True\n" : ""));
         formats::VolumeReadOptions options;
         options.kind = formats::KindRequest::image;
         const core::DenseVolume volume = formats::read_metaimage(dir.file("h.mhd"), options);
@@ -105,9 +105,51 @@ TEST(MetaImage, EveryTypeBothByteOrdersRawAndCompressed) {
         for (std::size_t n = 0; n < v.size(); ++n) EXPECT_EQ(volume.image[n], static_cast<float>(v[n])) << n;
         expect_geometry(volume.geometry);
         // The same data after the header (.mha, ElementDataFile = LOCAL).
-        test::write_file(dir.file("a.mha"), header(t.name, msb, "LOCAL", compressed ? "CompressedData = True\n" : "") + data);
+        test::write_file(dir.file("a.mha"),
+                         header(t.name, msb, "LOCAL", compressed ? "CompressedData = True\n" : "") + data);
         EXPECT_EQ(formats::read_metaimage(dir.file("a.mha"), options).image, volume.image);
       }
+}
+
+// A zlib stream longer than CompressedDataSize (the thesis frog's file: 260,020 declared, 262,087
+// held) is read whole, as before, with one warning naming the file and both sizes; a stream within
+// its declared size reads without a word.
+TEST(MetaImage, CompressedDataPastItsDeclaredSizeIsReadWithOneWarning) {
+  test::TempDir dir;
+  const std::vector<double> v = values(types[3]);
+  const std::string packed = zlib(encode<std::int16_t>(v, false));
+  test::write_file(dir.file("d.zraw"), packed);
+  formats::VolumeReadOptions options;
+  options.kind = formats::KindRequest::image;
+  const std::size_t declared = packed.size() / 2;
+  test::write_file(dir.file("long.mhd"),
+                   header("MET_SHORT", false, "d.zraw",
+                          "CompressedData = True\nCompressedDataSize = " + std::to_string(declared) + "\n"));
+  testing::internal::CaptureStderr();
+  const core::DenseVolume volume = formats::read_metaimage(dir.file("long.mhd"), options);
+  std::string err = testing::internal::GetCapturedStderr();
+  ASSERT_EQ(volume.image.size(), v.size());
+  for (std::size_t n = 0; n < v.size(); ++n) EXPECT_EQ(volume.image[n], static_cast<float>(v[n])) << n;
+  EXPECT_NE(err.find("longer than CompressedDataSize: " + std::to_string(declared) + " bytes declared"),
+            std::string::npos)
+      << err;
+  EXPECT_NE(err.find(dir.file("d.zraw")), std::string::npos) << err;
+  EXPECT_EQ(err.find("warning"), err.rfind("warning")) << "one warning: " << err;
+  // The bytes read: more than declared, at most the stream.
+  const std::size_t read_at = err.find(" bytes declared, ") + 17;
+  const std::size_t read = std::stoul(err.substr(read_at));
+  EXPECT_GT(read, declared);
+  EXPECT_LE(read, packed.size());
+
+  for (const std::size_t exact : {packed.size(), packed.size() + 100}) {
+    test::write_file(dir.file("exact.mhd"),
+                     header("MET_SHORT", false, "d.zraw",
+                            "CompressedData = True\nCompressedDataSize = " + std::to_string(exact) + "\n"));
+    testing::internal::CaptureStderr();
+    EXPECT_EQ(formats::read_metaimage(dir.file("exact.mhd"), options).image, volume.image);
+    err = testing::internal::GetCapturedStderr();
+    EXPECT_EQ(err, "") << exact;
+  }
 }
 
 TEST(MetaImage, KindFollowsTheData) {
@@ -123,8 +165,9 @@ TEST(MetaImage, KindFollowsTheData) {
   std::vector<double> distinct(200 * 3);
   for (std::size_t n = 0; n < distinct.size(); ++n) distinct[n] = static_cast<double>(n % 200) * 300;
   test::write_file(dir.file("many.raw"), encode<std::uint16_t>(distinct, true));
-  test::write_file(dir.file("many.mhd"), "NDims = 3\nDimSize = 10 20 3\nElementType = MET_USHORT\n"
-                                         "BinaryDataByteOrderMSB = True\nElementDataFile = many.raw\n");
+  test::write_file(dir.file("many.mhd"),
+                   "NDims = 3\nDimSize = 10 20 3\nElementType = MET_USHORT\n"
+                   "BinaryDataByteOrderMSB = True\nElementDataFile = many.raw\n");
   EXPECT_EQ(formats::read_metaimage(dir.file("many.mhd")).kind, core::VolumeKind::image);
   formats::VolumeReadOptions as_labels;
   as_labels.kind = formats::KindRequest::labels;
@@ -149,8 +192,9 @@ TEST(MetaImage, HeaderSizeFramesAndTwoDimensions) {
   std::vector<double> frames(120);
   for (std::size_t n = 0; n < 120; ++n) frames[n] = static_cast<double>(n);
   test::write_file(dir.file("t.raw"), encode<float>(frames, false));
-  test::write_file(dir.file("t.mhd"), "NDims = 4\nDimSize = 5 4 3 2\nElementSpacing = 1 1 1 0.5\nElementType = MET_FLOAT\n"
-                                      "ElementDataFile = t.raw\n");
+  test::write_file(dir.file("t.mhd"),
+                   "NDims = 4\nDimSize = 5 4 3 2\nElementSpacing = 1 1 1 0.5\nElementType = MET_FLOAT\n"
+                   "ElementDataFile = t.raw\n");
   EXPECT_THROW(formats::read_metaimage(dir.file("t.mhd")), core::InputError);  // which frame?
   formats::VolumeReadOptions second;
   second.frame = 1;
@@ -160,8 +204,9 @@ TEST(MetaImage, HeaderSizeFramesAndTwoDimensions) {
   second.frame = 2;
   EXPECT_THROW(formats::read_metaimage(dir.file("t.mhd"), second), core::InputError);
 
-  test::write_file(dir.file("s.mhd"), "NDims = 2\nDimSize = 6 10\nElementSpacing = 0.3 0.4\nOffset = 1 2\n"
-                                      "ElementType = MET_FLOAT\nElementDataFile = t.raw\n");
+  test::write_file(dir.file("s.mhd"),
+                   "NDims = 2\nDimSize = 6 10\nElementSpacing = 0.3 0.4\nOffset = 1 2\n"
+                   "ElementType = MET_FLOAT\nElementDataFile = t.raw\n");
   const core::DenseVolume slice = formats::read_metaimage(dir.file("s.mhd"));
   EXPECT_EQ(slice.geometry.size, (std::array<int, 3>{6, 10, 1}));
   EXPECT_EQ(slice.geometry.spacing, (std::array<double, 3>{0.3, 0.4, 1}));
@@ -196,8 +241,9 @@ TEST(MetaImage, BrokenInputsNameTheFileAndPlace) {
   EXPECT_NE(error_of<core::ParseError>(dir.file("bad.mhd")).find("corrupt compressed data"), std::string::npos);
 
   // Refused before allocating: a 10^15-voxel header over a 100-byte file.
-  test::write_file(dir.file("huge.mhd"), "NDims = 3\nDimSize = 100000 100000 100000\nElementType = MET_UCHAR\n"
-                                         "ElementDataFile = short.raw\n");
+  test::write_file(dir.file("huge.mhd"),
+                   "NDims = 3\nDimSize = 100000 100000 100000\nElementType = MET_UCHAR\n"
+                   "ElementDataFile = short.raw\n");
   EXPECT_NE(error_of<core::InputError>(dir.file("huge.mhd")).find("exceeds the limit"), std::string::npos);
   formats::VolumeReadOptions small;
   small.max_voxels = 59;
@@ -205,7 +251,8 @@ TEST(MetaImage, BrokenInputsNameTheFileAndPlace) {
             std::string::npos);
 
   test::write_file(dir.file("type.mhd"), header("MET_STRING", false, "short.raw"));
-  EXPECT_NE(error_of<core::ParseError>(dir.file("type.mhd")).find("unsupported ElementType MET_STRING (" + dir.file("type.mhd") + ", line 9)"),
+  EXPECT_NE(error_of<core::ParseError>(dir.file("type.mhd"))
+                .find("unsupported ElementType MET_STRING (" + dir.file("type.mhd") + ", line 9)"),
             std::string::npos)
       << error_of<core::ParseError>(dir.file("type.mhd"));
   test::write_file(dir.file("rgb.mhd"), header("MET_UCHAR", false, "short.raw", "ElementNumberOfChannels = 3\n"));
@@ -233,7 +280,8 @@ for n in range(7 * 5 * 4):
 for name, compress in (("raw.mhd", False), ("packed.mha", True)):
     writer = vtk.vtkMetaImageWriter()
     writer.SetInputData(image)
-    writer.SetFileName(")" + dir.path() + R"(/" + name)
+    writer.SetFileName(")" + dir.path() +
+                               R"(/" + name)
     writer.SetCompression(compress)
     writer.Write()
 )"));
@@ -245,7 +293,8 @@ for name, compress in (("raw.mhd", False), ("packed.mha", True)):
     EXPECT_EQ(v.geometry.spacing, (std::array<double, 3>{0.5, 1.25, 3.0}));
     EXPECT_EQ(v.geometry.origin, (std::array<double, 3>{-10.0, 20.5, 7.25}));
     ASSERT_EQ(v.image.size(), 140u);
-    for (std::size_t n = 0; n < 140; ++n) EXPECT_EQ(v.image[n], static_cast<float>(static_cast<int>((n * 37) % 2000) - 1000));
+    for (std::size_t n = 0; n < 140; ++n)
+      EXPECT_EQ(v.image[n], static_cast<float>(static_cast<int>((n * 37) % 2000) - 1000));
   }
 }
 
@@ -259,7 +308,7 @@ TEST(MetaImage, Frog) {
   EXPECT_EQ(dense.geometry.spacing, (std::array<double, 3>{1, 1, 1.5}));
   const core::Volume volume = core::Volume::from_dense(dense);
   const std::map<std::int32_t, std::size_t> expected = {
-      {1, 35279}, {2, 19172}, {3, 38129},  {4, 37146},   {5, 16085},  {6, 37030},  {7, 27807},  {8, 39181},
+      {1, 35279}, {2, 19172},   {3, 38129},  {4, 37146},  {5, 16085},   {6, 37030}, {7, 27807},  {8, 39181},
       {9, 51297}, {10, 204672}, {11, 47626}, {12, 24263}, {13, 440722}, {14, 3891}, {15, 133880}};
   const auto counts = volume.label_counts();
   for (const auto& [label, count] : expected) EXPECT_EQ(counts.at(label), count) << "label " << label;

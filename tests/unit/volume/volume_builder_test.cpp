@@ -5,12 +5,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
 #include <stdexcept>
 #include <vector>
 
 #include "libcore/errors.h"
 #include "libcore/volume/crop.h"
 #include "libcore/volume/dense_block.h"
+#include "libcore/volume/held_bytes.h"
 
 namespace {
 
@@ -129,6 +131,34 @@ TEST(VolumeBuilder, FillsSlicesItWasNotGiven) {
   EXPECT_EQ(v.value(0, 0, 10), -1000.0);
   EXPECT_EQ(v.value(0, 0, 11), 0.0);
   EXPECT_EQ(v.stored_voxels(), 30u * 10u);
+}
+
+// core::held_bytes is what the volume keeps: before a grid is built, its blocks' own values (512 floats
+// per 8^3 block that is neither empty nor of one value, counted here from the dense values) and a
+// small index; OpenVDB's figure for the grid it would build (memory_bytes) is larger. Once the grid
+// exists, it is the grid's.
+TEST(VolumeBuilder, HeldBytesAreTheStoresUntilAGridIsBuilt) {
+  const core::DenseVolume d = dense_image(geometry({21, 13, 27}));
+  const core::Volume built = built_by_slabs(d);
+  std::size_t leaves = 0;
+  for (int bk = 0; bk < 27; bk += 8)
+    for (int bj = 0; bj < 13; bj += 8)
+      for (int bi = 0; bi < 21; bi += 8) {
+        std::set<float> seen;
+        for (int k = bk; k < bk + 8; ++k)
+          for (int j = bj; j < bj + 8; ++j)
+            for (int i = bi; i < bi + 8; ++i)
+              seen.insert(i < 21 && j < 13 && k < 27 ? d.image[d.index(i, j, k)] : 0.0f);
+        leaves += seen.size() > 1;
+      }
+  ASSERT_GT(leaves, 0u);
+  const std::size_t values = leaves * 512 * sizeof(float);
+  const std::size_t held = core::held_bytes(built);
+  EXPECT_GE(held, values);
+  EXPECT_LE(held, values + 4096) << leaves << " leaves";
+  EXPECT_LT(held, built.memory_bytes());
+  EXPECT_EQ(built.value(3, 4, 9), static_cast<double>(value_at(3, 4, 9)));  // builds the grid
+  EXPECT_EQ(core::held_bytes(built), built.memory_bytes());
 }
 
 TEST(VolumeBuilder, AnEmptyVolumeStoresNothing) {
